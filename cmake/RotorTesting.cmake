@@ -1,0 +1,24 @@
+# rotor_add_gtest(NAME <exe> LABEL unit|integration|validation SOURCES ... LIBS ... [TIMEOUT s])
+#
+# Every test process gets a loopback-only Cyclone DDS configuration and its own DDS domain id
+# (ROTOR_DDS_DOMAIN), so parallel ctest runs never see each other and nothing leaves 127.0.0.1.
+set(ROTOR_TEST_DDS_CONFIG "${CMAKE_SOURCE_DIR}/tests/dds_loopback.xml")
+set_property(GLOBAL PROPERTY ROTOR_NEXT_TEST_DOMAIN 40)
+
+function(rotor_add_gtest)
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  get_property(domain GLOBAL PROPERTY ROTOR_NEXT_TEST_DOMAIN)
+  math(EXPR next "${domain} + 1")
+  set_property(GLOBAL PROPERTY ROTOR_NEXT_TEST_DOMAIN ${next})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE ROTOR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             ROTOR_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+                             ROTOR_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "CYCLONEDDS_URI=file://${ROTOR_TEST_DDS_CONFIG};ROTOR_DDS_DOMAIN=${domain}")
+endfunction()

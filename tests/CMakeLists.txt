@@ -1,0 +1,12 @@
+# Tiers are ctest labels: unit, integration, validation. Each component owns a subfolder per tier.
+foreach(tier unit integration validation)
+  file(GLOB parts LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*")
+  foreach(p ${parts})
+    if(IS_DIRECTORY ${p} AND EXISTS ${p}/CMakeLists.txt)
+      add_subdirectory(${p})
+    endif()
+  endforeach()
+endforeach()
+if(ROTOR_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
