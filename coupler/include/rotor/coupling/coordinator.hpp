@@ -1,0 +1,122 @@
+// The coordinator: sequences the azimuth steps of a coupled run over a Transport, relaxes and checks the
+// interface convergence, checks periodicity between revolutions, checkpoints, and stops the run with a
+// message naming who failed, where and why (DESIGN.md §4).
+//
+// One step n -> n+1 (serial staggered): the flow solves at the interface motion x and publishes loads;
+// the structure integrates the step with those loads and publishes x~. The explicit scheme accepts x~.
+// The implicit scheme repeats the step (iteration k > 0) with x relaxed toward x~ until converged.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "rotor/coupling/acceleration.hpp"
+#include "rotor/coupling/transport.hpp"
+
+namespace rotor::coupling {
+
+struct CouplingSettings {
+  enum class Scheme { kExplicit, kImplicit };
+  enum class Relaxation { kConstant, kAitken };
+
+  std::string flow_name = "flow";
+  std::string structure_name = "structure";
+  Scheme scheme = Scheme::kExplicit;
+  Relaxation relaxation = Relaxation::kAitken;
+  double relaxation_factor = 0.5;
+  int min_iterations = 1;
+  int max_iterations = 20;
+  ConvergenceMeasure convergence;
+  double omega_rad_s = 0;       ///< rotor speed
+  double dt_s = 0;              ///< coupling time step
+  std::int64_t total_steps = 0;
+  int steps_per_revolution = 0;
+  double periodicity_tolerance = 0;  ///< 0: run all steps
+  int checkpoint_revolutions = 0;    ///< 0: never
+  Duration timeout = Duration(60000);  ///< for every answer of a participant
+  std::string case_name;
+  std::string case_pb;  ///< serialized rotor.config.Case sent to every participant
+};
+
+/// One accepted step, for history output.
+struct StepRecord {
+  std::int64_t step = 0;  ///< the step that ended: the motion is at time (step + 1) dt
+  double time_s = 0;
+  double azimuth_deg = 0;
+  int revolution = 0;
+  int iterations = 0;
+  double residual_rel = 0;
+  bool converged = true;
+  double periodicity = 0;  ///< NaN until two revolutions are done
+  BladeMotion motion;
+  BladeLoads loads;
+};
+
+class CoordinatorObserver {
+ public:
+  virtual ~CoordinatorObserver() = default;
+  virtual void on_iteration(const CouplingDiagnostics&) {}
+  virtual void on_step(const StepRecord&) {}
+  virtual void on_message(const std::string&) {}
+};
+
+struct RunOutcome {
+  enum class Kind { kCompleted, kPeriodic, kFailed, kInterrupted };
+  Kind kind = Kind::kCompleted;
+  std::string message;
+  std::string participant;  ///< who failed (kFailed)
+  std::int64_t step = -1;   ///< where it failed, or the number of steps run
+  int iteration = 0;
+  bool ok() const { return kind == Kind::kCompleted || kind == Kind::kPeriodic; }
+};
+
+/// Subscriptions the coordinator endpoint needs.
+Subscriptions coordinator_subscriptions();
+
+/// Revolution-to-revolution change of tip response and loads (periodic steady state measure).
+class PeriodicityMonitor {
+ public:
+  explicit PeriodicityMonitor(int steps_per_revolution);
+  /// Adds one step's channels; returns the change over the last two revolutions at a revolution
+  /// boundary, NaN otherwise.
+  double add(const std::vector<double>& channels);
+
+ private:
+  int n_;
+  std::vector<std::vector<double>> previous_, current_;
+};
+
+class Coordinator {
+ public:
+  Coordinator(Transport& transport, CouplingSettings settings, CoordinatorObserver* observer = nullptr);
+  /// Runs to the end (or the periodic state, or a failure). `interrupt` (may be null) is polled; when it
+  /// becomes true the run stops cleanly with kInterrupted.
+  RunOutcome run(const std::atomic<bool>* interrupt = nullptr);
+
+ private:
+  struct Failure {
+    RunOutcome outcome;
+  };
+  void connect();
+  BladeMotion await_initial_motion();
+  std::pair<BladeMotion, BladeLoads> couple_step(std::int64_t n, const BladeMotion& start, StepRecord& rec);
+  BladeLoads solve_flow(std::int64_t n, int k, const BladeMotion& x);
+  BladeMotion solve_structure(std::int64_t n, int k, const BladeLoads& f);
+  void checkpoint(std::int64_t n);
+  void command(const std::string& target, std::int64_t n, int k, Action a, const std::string& reason = {});
+  void await_done(const std::string& name, std::int64_t n, int k, Action a);
+  template <class T>
+  T await_data(const std::string& name, std::int64_t n, int k);
+  void check_peers_and_interrupt(std::int64_t n, int k);
+  void fail(const std::string& who, std::int64_t n, int k, const std::string& why);
+  void stop_all(const std::string& reason);
+
+  Transport& transport_;
+  CouplingSettings s_;
+  CoordinatorObserver* observer_;
+  std::unique_ptr<Acceleration> acceleration_;
+  const std::atomic<bool>* interrupt_ = nullptr;
+};
+
+}  // namespace rotor::coupling

@@ -1,0 +1,318 @@
+#include "rotor/coupling/coordinator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace rotor::coupling {
+namespace {
+
+constexpr Duration kSlice(20);  // polling granularity of liveliness and interrupt checks
+
+std::vector<double> positions(const BladeMotion& m) {
+  std::vector<double> p;
+  for (const auto* c : {&m.u, &m.v, &m.w, &m.rx, &m.ry, &m.rz}) p.insert(p.end(), c->begin(), c->end());
+  return p;
+}
+
+// The acceleration works on the positions (the fixed-point unknowns the flow sees); the rates follow with
+// the same factor so the relaxed motion stays consistent.
+BladeMotion relaxed(const BladeMotion& x, const BladeMotion& xt, const std::vector<double>& pos, double omega) {
+  std::vector<double> a = x.pack();
+  const std::vector<double> b = xt.pack();
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = i < pos.size() ? pos[i] : a[i] + omega * (b[i] - a[i]);
+  BladeMotion out = x;
+  out.unpack(a);
+  return out;
+}
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+bool finite(const BladeLoads& f) {
+  for (const auto* c : {&f.r_m, &f.fx, &f.fy, &f.fz, &f.mx, &f.my, &f.mz})
+    if (!all_finite(*c) || c->size() != f.r_m.size()) return false;
+  return true;
+}
+
+bool finite(const BladeMotion& m) { return all_finite(m.r_m) && all_finite(m.pack()); }
+
+double trapezoid(const std::vector<double>& x, const std::vector<double>& y) {
+  double s = 0;
+  for (std::size_t i = 1; i < x.size(); ++i) s += 0.5 * (y[i] + y[i - 1]) * (x[i] - x[i - 1]);
+  return s;
+}
+
+}  // namespace
+
+Subscriptions coordinator_subscriptions() {
+  Subscriptions s;
+  s.loads = s.motion = s.status = true;
+  return s;
+}
+
+PeriodicityMonitor::PeriodicityMonitor(int steps_per_revolution) : n_(steps_per_revolution) {}
+
+double PeriodicityMonitor::add(const std::vector<double>& channels) {
+  current_.push_back(channels);
+  if (static_cast<int>(current_.size()) < n_) return NAN;
+  double change = NAN;
+  if (!previous_.empty()) {
+    change = 0;
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      double diff = 0, scale = 0;
+      for (int i = 0; i < n_; ++i) {
+        diff = std::max(diff, std::abs(current_[i][c] - previous_[i][c]));
+        scale = std::max(scale, std::abs(current_[i][c]));
+      }
+      // Channels that are zero throughout (e.g. no lag load) do not count; others are relative.
+      if (scale > 0) change = std::max(change, diff / scale);
+    }
+  }
+  previous_ = std::move(current_);
+  current_.clear();
+  return change;
+}
+
+Coordinator::Coordinator(Transport& transport, CouplingSettings settings, CoordinatorObserver* observer)
+    : transport_(transport), s_(std::move(settings)), observer_(observer) {
+  if (s_.relaxation == CouplingSettings::Relaxation::kAitken)
+    acceleration_ = std::make_unique<AitkenRelaxation>(s_.relaxation_factor);
+  else
+    acceleration_ = std::make_unique<ConstantRelaxation>(s_.relaxation_factor);
+  if (s_.steps_per_revolution <= 0 || s_.dt_s <= 0)
+    throw std::invalid_argument("Coordinator: steps_per_revolution and dt_s must be positive");
+}
+
+void Coordinator::fail(const std::string& who, std::int64_t n, int k, const std::string& why) {
+  Failure f;
+  f.outcome.kind = RunOutcome::Kind::kFailed;
+  f.outcome.participant = who;
+  f.outcome.step = n;
+  f.outcome.iteration = k;
+  std::ostringstream msg;
+  msg << "participant '" << who << "' ";
+  if (n >= 0) msg << "at step " << n << " iteration " << k << ": ";
+  msg << why;
+  f.outcome.message = msg.str();
+  throw f;
+}
+
+void Coordinator::check_peers_and_interrupt(std::int64_t n, int k) {
+  for (const auto& name : transport_.lost_peers())
+    if (name == s_.flow_name || name == s_.structure_name)
+      fail(name, n, k, "lost: its liveliness lapsed (process died or is frozen)");
+  if (interrupt_ && interrupt_->load()) {
+    Failure f;
+    f.outcome.kind = RunOutcome::Kind::kInterrupted;
+    f.outcome.step = n;
+    f.outcome.message = "interrupted by the user at step " + std::to_string(n);
+    throw f;
+  }
+}
+
+void Coordinator::command(const std::string& target, std::int64_t n, int k, Action a,
+                          const std::string& reason) {
+  StepCommand c;
+  c.run_id = transport_.run_id();
+  c.target = target;
+  c.step = n;
+  c.iteration = k;
+  c.action = a;
+  c.dt_s = s_.dt_s;
+  c.time_s = static_cast<double>(n) * s_.dt_s;
+  c.azimuth_rad = std::fmod(s_.omega_rad_s * c.time_s, 2 * std::numbers::pi);
+  c.reason = reason;
+  transport_.publish(c);
+}
+
+void Coordinator::await_done(const std::string& name, std::int64_t n, int k, Action a) {
+  const auto deadline = std::chrono::steady_clock::now() + s_.timeout;
+  ParticipantStatus st;
+  for (;;) {
+    check_peers_and_interrupt(n, k);
+    if (std::chrono::steady_clock::now() > deadline)
+      fail(name, n, k, "did not answer '" + std::string(to_string(a)) + "' within " +
+                           std::to_string(s_.timeout.count() / 1000.0) + " s (hung?)");
+    if (!transport_.take(st, kSlice)) continue;
+    if (st.state == State::kError) fail(st.name, st.step, st.iteration, "reported an error: " + st.message);
+    if (st.state == State::kLeft && (st.name == s_.flow_name || st.name == s_.structure_name))
+      fail(st.name, n, k, "left the run unexpectedly" + (st.message.empty() ? "" : ": " + st.message));
+    if (st.name == name && st.state == State::kDone && st.step == n && st.iteration == k && st.action == a)
+      return;
+  }
+}
+
+template <class T>
+T Coordinator::await_data(const std::string& name, std::int64_t n, int k) {
+  const auto deadline = std::chrono::steady_clock::now() + s_.timeout;
+  T data;
+  for (;;) {
+    check_peers_and_interrupt(n, k);
+    if (std::chrono::steady_clock::now() > deadline)
+      fail(name, n, k, "reported done but its output never arrived");
+    if (!transport_.take(data, kSlice)) continue;
+    if (data.origin == name && data.step == n && data.iteration == k) break;
+  }
+  if (!finite(data)) fail(name, n, k, "sent NaN, Inf or inconsistent arrays (diverged?)");
+  return data;
+}
+
+void Coordinator::connect() {
+  RunSetup setup;
+  setup.run_id = transport_.run_id();
+  setup.case_name = s_.case_name;
+  setup.case_pb = s_.case_pb;
+  setup.coupling_dt_s = s_.dt_s;
+  setup.total_steps = s_.total_steps;
+  transport_.publish(setup);
+
+  std::set<std::string> ready;
+  const auto deadline = std::chrono::steady_clock::now() + s_.timeout;
+  ParticipantStatus st;
+  while (ready.size() < 2) {
+    check_peers_and_interrupt(-1, 0);
+    if (std::chrono::steady_clock::now() > deadline) {
+      const std::string missing = ready.count(s_.flow_name) ? s_.structure_name : s_.flow_name;
+      fail(missing, -1, 0, "did not join run '" + transport_.run_id() + "' within the timeout");
+    }
+    if (!transport_.take(st, kSlice)) continue;
+    if (st.state == State::kError) fail(st.name, -1, 0, "failed during set-up: " + st.message);
+    if (st.state == State::kReady && (st.name == s_.flow_name || st.name == s_.structure_name)) {
+      ready.insert(st.name);
+      if (observer_) observer_->on_message(st.name + " ready (pid " + std::to_string(st.pid) + " on " + st.host + ")");
+    }
+  }
+  const bool matched = wait_until([&] {
+    return transport_.matched_readers(Topic::kCommand) >= 2 && transport_.matched_readers(Topic::kLoads) >= 1 &&
+           transport_.matched_readers(Topic::kMotion) >= 1;
+  }, s_.timeout);
+  if (!matched) fail(s_.flow_name, -1, 0, "ready, but its command or data readers never matched");
+}
+
+BladeMotion Coordinator::await_initial_motion() {
+  return await_data<BladeMotion>(s_.structure_name, 0, -1);
+}
+
+BladeLoads Coordinator::solve_flow(std::int64_t n, int k, const BladeMotion& x) {
+  BladeMotion relay = x;
+  relay.run_id = transport_.run_id();
+  relay.origin = kCoordinatorName;
+  relay.step = n;
+  relay.iteration = k;
+  transport_.publish(relay);
+  command(s_.flow_name, n, k, Action::kSolve);
+  await_done(s_.flow_name, n, k, Action::kSolve);
+  return await_data<BladeLoads>(s_.flow_name, n, k);
+}
+
+BladeMotion Coordinator::solve_structure(std::int64_t n, int k, const BladeLoads& f) {
+  BladeLoads relay = f;
+  relay.origin = kCoordinatorName;
+  transport_.publish(relay);
+  command(s_.structure_name, n, k, Action::kSolve);
+  await_done(s_.structure_name, n, k, Action::kSolve);
+  BladeMotion out = await_data<BladeMotion>(s_.structure_name, n, k);
+  return out;
+}
+
+std::pair<BladeMotion, BladeLoads> Coordinator::couple_step(std::int64_t n, const BladeMotion& start,
+                                                            StepRecord& rec) {
+  const bool implicit = s_.scheme == CouplingSettings::Scheme::kImplicit;
+  const int max_it = implicit ? s_.max_iterations : 1;
+  acceleration_->reset();
+  BladeMotion x = start;
+  for (int k = 0;; ++k) {
+    BladeLoads f = solve_flow(n, k, x);
+    BladeMotion xt = solve_structure(n, k, f);
+    if (xt.size() != x.size()) fail(s_.structure_name, n, k, "changed its number of motion stations");
+    const auto m = s_.convergence.evaluate(positions(x), positions(xt));
+    const bool converged = !implicit || (k + 1 >= s_.min_iterations && m.converged);
+    const bool last = converged || k + 1 >= max_it;
+    CouplingDiagnostics d;
+    d.run_id = transport_.run_id();
+    d.step = n;
+    d.iteration = k;
+    d.time_s = (n + 1) * s_.dt_s;
+    d.azimuth_deg = std::fmod(s_.omega_rad_s * d.time_s * 180 / std::numbers::pi, 360.0);
+    d.revolution = static_cast<int>(n / s_.steps_per_revolution) + 1;
+    d.residual_abs = m.abs;
+    d.residual_rel = m.rel;
+    d.converged = converged;
+    d.tip_w_m = xt.w.back();
+    d.tip_v_m = xt.v.back();
+    d.tip_twist_rad = xt.rx.back();
+    if (!last) x = relaxed(x, xt, acceleration_->next(positions(x), positions(xt)), acceleration_->last_factor());
+    d.relaxation = last ? 1.0 : acceleration_->last_factor();
+    transport_.publish(d);
+    if (observer_) observer_->on_iteration(d);
+    if (last) {
+      rec.iterations = k + 1;
+      rec.residual_rel = m.rel;
+      rec.converged = converged;
+      return {std::move(xt), std::move(f)};
+    }
+  }
+}
+
+void Coordinator::checkpoint(std::int64_t n) {
+  for (const auto& name : {s_.flow_name, s_.structure_name}) {
+    command(name, n, 0, Action::kCheckpoint, "revolution boundary");
+    await_done(name, n, 0, Action::kCheckpoint);
+  }
+  if (observer_) observer_->on_message("checkpoint at step " + std::to_string(n));
+}
+
+void Coordinator::stop_all(const std::string& reason) {
+  StepCommand c;
+  c.run_id = transport_.run_id();
+  c.target = kAllTargets;
+  c.action = Action::kStop;
+  c.reason = reason;
+  transport_.publish(c);
+}
+
+RunOutcome Coordinator::run(const std::atomic<bool>* interrupt) {
+  interrupt_ = interrupt;
+  RunOutcome outcome;
+  try {
+    connect();
+    BladeMotion x = await_initial_motion();
+    PeriodicityMonitor periodicity(s_.steps_per_revolution);
+    for (std::int64_t n = 0; n < s_.total_steps; ++n) {
+      if (s_.checkpoint_revolutions > 0 && n > 0 && n % (s_.steps_per_revolution * s_.checkpoint_revolutions) == 0)
+        checkpoint(n);
+      StepRecord rec;
+      auto [xn, f] = couple_step(n, x, rec);
+      x = std::move(xn);
+      rec.step = n;
+      rec.time_s = (n + 1) * s_.dt_s;
+      rec.azimuth_deg = std::fmod(s_.omega_rad_s * rec.time_s * 180 / std::numbers::pi, 360.0);
+      rec.revolution = static_cast<int>(n / s_.steps_per_revolution) + 1;
+      rec.periodicity = periodicity.add({x.w.back(), x.v.back(), x.rx.back(), trapezoid(f.r_m, f.fz),
+                                         trapezoid(f.r_m, f.fy), trapezoid(f.r_m, f.mx)});
+      rec.motion = x;
+      rec.loads = std::move(f);
+      if (observer_) observer_->on_step(rec);
+      outcome.step = n + 1;
+      if (s_.periodicity_tolerance > 0 && rec.periodicity < s_.periodicity_tolerance) {
+        outcome.kind = RunOutcome::Kind::kPeriodic;
+        outcome.message = "periodic steady state after " + std::to_string(rec.revolution) +
+                          " revolutions (change " + std::to_string(rec.periodicity) + ")";
+        break;
+      }
+    }
+    if (outcome.kind == RunOutcome::Kind::kCompleted)
+      outcome.message = "completed " + std::to_string(outcome.step) + " steps";
+    stop_all(outcome.message);
+  } catch (const Failure& f) {
+    outcome = f.outcome;
+    stop_all(outcome.message);
+  }
+  return outcome;
+}
+
+}  // namespace rotor::coupling
