@@ -1,0 +1,171 @@
+#include "rotor/structure/eigen_solvers.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <exception>
+#include <numeric>
+#include <stdexcept>
+
+namespace rotor::structure {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// Spectra shift-invert operator y = (K - sigma M)^-1 x over any Eigen sparse LDL^T-like solver. A failed
+// factorisation is recorded, not thrown, so the caller can report it as a status.
+template <typename Solver>
+class ShiftInvertOp {
+ public:
+  using Scalar = double;
+  ShiftInvertOp(const SpMat& k, const SpMat& m) : k_(k), m_(m) {}
+  Eigen::Index rows() const { return k_.rows(); }
+  Eigen::Index cols() const { return k_.cols(); }
+  void set_shift(double sigma) {
+    SpMat a = k_ - sigma * m_;
+    solver_.compute(a);
+    ok_ = solver_.info() == Eigen::Success;
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, k_.rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, k_.rows());
+    if (ok_) {
+      y = solver_.solve(x);
+    } else {
+      y.setZero();
+    }
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  const SpMat& k_;
+  const SpMat& m_;
+  Solver solver_;
+  bool ok_ = false;
+};
+
+template <typename Solver>
+EigenPairs run_spectra(const SpMat& k, const SpMat& m, int nev, double sigma) {
+  EigenPairs out;
+  const int n = static_cast<int>(k.rows());
+  const int ncv = std::min(n, std::max(2 * nev + 1, nev + 20));
+  using Op = ShiftInvertOp<Solver>;
+  using BOp = Spectra::SparseSymMatProd<double>;
+  Op op(k, m);
+  BOp bop(m);
+  try {
+    Spectra::SymGEigsShiftSolver<Op, BOp, Spectra::GEigsMode::ShiftInvert> solver(op, bop, nev, ncv, sigma);
+    if (!op.ok()) {
+      out.status = Status::kSingular;
+      return out;
+    }
+    solver.init();
+    solver.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12, Spectra::SortRule::SmallestAlge);
+    if (solver.info() != Spectra::CompInfo::Successful) {
+      out.status = Status::kNotConverged;
+      return out;
+    }
+    out.values = solver.eigenvalues();
+    out.vectors = solver.eigenvectors();
+  } catch (const std::exception&) {
+    out.status = Status::kSingular;
+  }
+  return out;
+}
+
+Eigen::MatrixXd dense(const SpMat& a) { return Eigen::MatrixXd(a); }
+
+void check_sizes(const SpMat& k, const SpMat& m, int nev, const char* who) {
+  if (k.rows() != k.cols() || m.rows() != m.cols() || k.rows() != m.rows()) {
+    throw std::invalid_argument(std::string(who) + ": K and M must be square and of equal size");
+  }
+  if (nev < 1 || nev >= k.rows()) throw std::invalid_argument(std::string(who) + ": need 1 <= nev < n");
+}
+
+}  // namespace
+
+EigenPairs solve_dense(const SpMat& k, const SpMat& m, int nev) {
+  check_sizes(k, m, nev, "solve_dense");
+  EigenPairs out;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(dense(k), dense(m),
+                                                               Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+  if (es.info() != Eigen::Success) {
+    out.status = Status::kSingular;
+    return out;
+  }
+  out.values = es.eigenvalues().head(nev);
+  out.vectors = es.eigenvectors().leftCols(nev);
+  return out;
+}
+
+EigenPairs solve_shift_invert(const SpMat& k, const SpMat& m, int nev, double sigma, ShiftInvertBackend backend) {
+  check_sizes(k, m, nev, "solve_shift_invert");
+  switch (backend) {
+    case ShiftInvertBackend::kCholmodLDLT:
+      return run_spectra<Eigen::CholmodSimplicialLDLT<SpMat, Eigen::Lower>>(k, m, nev, sigma);
+    case ShiftInvertBackend::kSimplicialLDLT:
+      return run_spectra<Eigen::SimplicialLDLT<SpMat, Eigen::Lower>>(k, m, nev, sigma);
+  }
+  return {Status::kSingular, {}, {}};
+}
+
+GyroscopicPairs solve_gyroscopic_dense(const SpMat& k, const SpMat& m, const SpMat& g, int nev, double sigma) {
+  check_sizes(k, m, nev, "solve_gyroscopic_dense");
+  if (g.rows() != k.rows() || g.cols() != k.cols()) {
+    throw std::invalid_argument("solve_gyroscopic_dense: G must have the size of K");
+  }
+  if (!(sigma < 0.0)) throw std::invalid_argument("solve_gyroscopic_dense: sigma must be negative");
+  GyroscopicPairs out;
+  const Eigen::Index n = k.rows();
+  // First-order form A z' = B z, z = (x, x'), A = diag(I, M), B = [[0, I], [-K, -G]].
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n), b = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topLeftCorner(n, n).setIdentity();
+  a.bottomRightCorner(n, n) = dense(m);
+  b.topRightCorner(n, n).setIdentity();
+  b.bottomLeftCorner(n, n) = -dense(k);
+  b.bottomRightCorner(n, n) = -dense(g);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(b - sigma * a);
+  const Eigen::MatrixXd c = lu.solve(a);
+  if (!c.allFinite()) {
+    out.status = Status::kSingular;
+    return out;
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> es(c, true);
+  if (es.info() != Eigen::Success) {
+    out.status = Status::kNotConverged;
+    return out;
+  }
+  // mu = 1 / (lambda - sigma); keep one of each conjugate pair (Im lambda >= 0).
+  std::vector<std::complex<double>> lambda;
+  std::vector<Eigen::Index> column;
+  const double scale = std::abs(sigma);
+  for (Eigen::Index i = 0; i < 2 * n; ++i) {
+    const std::complex<double> mu = es.eigenvalues()[i];
+    if (std::abs(mu) < 1e-300) continue;
+    const std::complex<double> l = sigma + 1.0 / mu;
+    if (l.imag() < -1e-9 * std::max(scale, std::abs(l))) continue;
+    lambda.push_back(l);
+    column.push_back(i);
+  }
+  std::vector<std::size_t> order(lambda.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t x, std::size_t y) { return std::abs(lambda[x].imag()) < std::abs(lambda[y].imag()); });
+  const int count = std::min<int>(nev, static_cast<int>(order.size()));
+  out.omega.resize(count);
+  out.decay.resize(count);
+  out.vectors.resize(n, count);
+  for (int j = 0; j < count; ++j) {
+    out.omega[j] = std::abs(lambda[order[j]].imag());
+    out.decay[j] = lambda[order[j]].real();
+    out.vectors.col(j) = es.eigenvectors().col(column[order[j]]).head(n);
+  }
+  if (count < nev) out.status = Status::kNotConverged;
+  return out;
+}
+
+}  // namespace rotor::structure
