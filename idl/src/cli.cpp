@@ -1,0 +1,43 @@
+// Command-line conventions shared by every executable.
+#include "rotor/config/cli.hpp"
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace rotor::config {
+
+namespace {
+
+void print_problems(const std::string& program, const std::string& path, const LoadResult& loaded) {
+  std::istringstream lines(format_problems(loaded.problems));
+  std::string line;
+  while (std::getline(lines, line)) {
+    // The final count line gets the case name so it reads on its own: "rotor-run: 3 problems in CASE".
+    if (lines.peek() == std::char_traits<char>::eof()) line += " in " + path;
+    std::cerr << program << ": " << line << '\n';
+  }
+}
+
+}  // namespace
+
+std::optional<Case> load_or_report(const std::string& program, const std::string& path, const Usage* usage) {
+  LoadResult loaded = load_case_file(path, usage);
+  if (!loaded.ok()) {
+    print_problems(program, path, loaded);
+    return std::nullopt;
+  }
+  return std::move(loaded.value);
+}
+
+int validate_command(const std::string& program, const std::string& path, const Usage* usage) {
+  const LoadResult loaded = load_case_file(path, usage);
+  if (loaded.ok()) {
+    std::cout << path << ": valid\n";
+    return 0;
+  }
+  print_problems(program, path, loaded);
+  return 2;
+}
+
+}  // namespace rotor::config
