@@ -1,6 +1,7 @@
 #include "rotor/coupling/coordinator.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -300,8 +301,10 @@ RunOutcome Coordinator::run(const std::atomic<bool>* interrupt) {
       outcome.step = n + 1;
       if (s_.periodicity_tolerance > 0 && rec.periodicity < s_.periodicity_tolerance) {
         outcome.kind = RunOutcome::Kind::kPeriodic;
-        outcome.message = "periodic steady state after " + std::to_string(rec.revolution) +
-                          " revolutions (change " + std::to_string(rec.periodicity) + ")";
+        char change[32];
+        std::snprintf(change, sizeof change, "%.2e", rec.periodicity);
+        outcome.message = "periodic steady state after " + std::to_string(rec.revolution) + " revolutions (change " +
+                          change + " < " + std::to_string(s_.periodicity_tolerance) + ")";
         break;
       }
     }

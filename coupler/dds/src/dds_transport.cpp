@@ -218,6 +218,48 @@ void check(dds_entity_t e, const std::string& what) {
   if (e < 0) throw std::runtime_error("DDS: cannot create " + what + ": " + dds_strretcode(e));
 }
 
+// Cyclone keeps a deleted writer alive for WriterLingerDuration (1 s by default) while a matched reader
+// has not acknowledged its data. After a participant dies its readers stay matched until their lease
+// ends, so a coordinator that stops the run would wait a second per writer before exiting. The domain is
+// therefore created with the user's CYCLONEDDS_URI plus a short linger. Domains are shared by all
+// transports of the process (tests run several), hence the reference count.
+class DomainRegistry {
+ public:
+  void acquire(int id) {
+    std::lock_guard lock(mutex_);
+    auto& d = domains_[id];
+    if (d.count++ > 0) return;
+    const char* env = std::getenv("CYCLONEDDS_URI");
+    std::string config = env ? std::string(env) + "," : std::string();
+    config += "<Internal><WriterLingerDuration>100ms</WriterLingerDuration></Internal>";
+    d.handle = dds_create_domain(static_cast<dds_domainid_t>(id), config.c_str());
+    if (d.handle < 0 && d.handle != DDS_RETCODE_PRECONDITION_NOT_MET) {
+      const std::string why = dds_strretcode(d.handle);
+      d.count = 0;
+      throw std::runtime_error("DDS: cannot create domain " + std::to_string(id) + " (" + why +
+                               "): check CYCLONEDDS_URI and that the domain id is 0-232");
+    }
+  }
+  void release(int id) {
+    std::lock_guard lock(mutex_);
+    auto& d = domains_[id];
+    if (--d.count == 0 && d.handle > 0) dds_delete(d.handle);
+  }
+
+ private:
+  struct Domain {
+    dds_entity_t handle = 0;
+    int count = 0;
+  };
+  std::mutex mutex_;
+  std::map<int, Domain> domains_;
+};
+
+DomainRegistry& domains() {
+  static DomainRegistry registry;
+  return registry;
+}
+
 }  // namespace
 
 int resolve_dds_domain(int requested) {
@@ -228,6 +270,7 @@ int resolve_dds_domain(int requested) {
 
 struct DdsTransport::Impl {
   std::string run_id;
+  int domain = -1;
   dds_entity_t participant = 0;
   dds_entity_t writer[kTopicCount] = {};
   dds_entity_t reader[kTopicCount] = {};
@@ -310,6 +353,8 @@ DdsTransport::DdsTransport(std::string run_id, Subscriptions subs, DdsOptions op
   Impl& d = *impl_;
   d.run_id = std::move(run_id);
   const int domain = resolve_dds_domain(options.domain_id);
+  domains().acquire(domain);
+  d.domain = domain;
   d.participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
   check(d.participant, "participant on domain " + std::to_string(domain) +
                            " (check CYCLONEDDS_URI and that the domain id is 0-232)");
@@ -354,7 +399,8 @@ DdsTransport::DdsTransport(std::string run_id, Subscriptions subs, DdsOptions op
 }
 
 DdsTransport::~DdsTransport() {
-  if (impl_ && impl_->participant > 0) dds_delete(impl_->participant);
+  if (impl_->participant > 0) dds_delete(impl_->participant);
+  if (impl_->domain >= 0) domains().release(impl_->domain);
 }
 
 const std::string& DdsTransport::run_id() const { return impl_->run_id; }

@@ -1,0 +1,135 @@
+// rotor-coordinator: the coordinator process of a coupled run (DESIGN.md §4).
+//   rotor-coordinator CASE --run-id ID [--out DIR] [--progress human|machine|none] [--validate]
+// Writes DIR/history.csv (one row per accepted step) and DIR/convergence.csv (one row per iteration).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include "app_common.hpp"
+#include "rotor/config/cli.hpp"
+#include "rotor/coupling/dds_transport.hpp"
+
+using namespace rotor;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rotor-coordinator CASE --run-id ID [--out DIR] [--progress human|machine|none]\n"
+    "       rotor-coordinator --validate CASE\n";
+
+double integrate(const std::vector<double>& r, const std::vector<double>& f) {
+  double s = 0;
+  for (std::size_t i = 1; i < r.size(); ++i) s += 0.5 * (f[i] + f[i - 1]) * (r[i] - r[i - 1]);
+  return s;
+}
+
+class Recorder : public coupling::CoordinatorObserver {
+ public:
+  Recorder(const std::string& dir, std::string progress, std::int64_t total)
+      : history_(dir + "/history.csv"), convergence_(dir + "/convergence.csv"), progress_(std::move(progress)),
+        total_(total), start_(std::chrono::steady_clock::now()) {
+    if (!history_ || !convergence_) throw std::runtime_error("cannot write results in " + dir);
+    // Full precision: the files are compared across transports and re-read by post-processing.
+    history_.precision(17);
+    convergence_.precision(17);
+    history_ << "step,time_s,azimuth_deg,revolution,iterations,residual_rel,converged,periodicity,"
+                "tip_u_m,tip_v_m,tip_w_m,tip_twist_deg,fz_total_n,fy_total_n,mx_total_nm\n";
+    convergence_ << "step,iteration,time_s,azimuth_deg,revolution,residual_abs,residual_rel,relaxation,"
+                    "converged,tip_w_m,tip_v_m,tip_twist_rad\n";
+  }
+
+  void on_iteration(const coupling::CouplingDiagnostics& d) override {
+    convergence_ << d.step << ',' << d.iteration << ',' << d.time_s << ',' << d.azimuth_deg << ',' << d.revolution
+                 << ',' << d.residual_abs << ',' << d.residual_rel << ',' << d.relaxation << ',' << d.converged
+                 << ',' << d.tip_w_m << ',' << d.tip_v_m << ',' << d.tip_twist_rad << '\n';
+  }
+
+  void on_step(const coupling::StepRecord& s) override {
+    const auto& m = s.motion;
+    history_ << s.step << ',' << s.time_s << ',' << s.azimuth_deg << ',' << s.revolution << ',' << s.iterations
+             << ',' << s.residual_rel << ',' << s.converged << ',' << s.periodicity << ',' << m.u.back() << ','
+             << m.v.back() << ',' << m.w.back() << ',' << m.rx.back() * 180 / std::numbers::pi << ','
+             << integrate(s.loads.r_m, s.loads.fz) << ',' << integrate(s.loads.r_m, s.loads.fy) << ','
+             << integrate(s.loads.r_m, s.loads.mx) << '\n';
+    show_progress(s);
+  }
+
+  void on_message(const std::string& m) override { std::cerr << "coordinator: " << m << '\n'; }
+
+  void flush() {
+    history_.flush();
+    convergence_.flush();
+  }
+
+ private:
+  void show_progress(const coupling::StepRecord& s) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double done = static_cast<double>(s.step + 1);
+    const double eta = elapsed / done * (static_cast<double>(total_) - done);
+    if (progress_ == "machine") {
+      std::printf("progress %lld %lld %.2f %d %d %.3e %.1f\n", static_cast<long long>(s.step + 1),
+                  static_cast<long long>(total_), s.azimuth_deg, s.revolution, s.iterations, s.residual_rel, eta);
+      std::fflush(stdout);
+    } else if (progress_ == "human") {
+      std::fprintf(stderr, "\rrev %d  azimuth %6.2f deg  step %lld/%lld  iterations %d  residual %.2e  ETA %.0f s   ",
+                   s.revolution, s.azimuth_deg, static_cast<long long>(s.step + 1), static_cast<long long>(total_),
+                   s.iterations, s.residual_rel, eta);
+    }
+  }
+
+  std::ofstream history_, convergence_;
+  std::string progress_;
+  std::int64_t total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+int run(const app::Args& args) {
+  auto c = config::load_or_report("rotor-coordinator", args.positional[0], nullptr);
+  if (!c) return 2;
+  if (!args.has("--run-id")) {
+    std::cerr << "rotor-coordinator: --run-id is required (rotor-run makes one; any unique string works)\n";
+    return 2;
+  }
+  const std::string out = args.get("--out", ".");
+  const auto settings = app::coupling_settings(*c);
+  const auto& interrupted = app::install_interrupt_handler();
+  coupling::DdsOptions dds;
+  dds.lease = coupling::Duration(static_cast<long>(c->coupling().lease() * 1000));
+  coupling::DdsTransport transport(args.get("--run-id"), coupling::coordinator_subscriptions(), dds);
+  Recorder recorder(out, args.get("--progress", isatty(2) ? "human" : "none"), settings.total_steps);
+  std::cerr << "coordinator: run " << transport.run_id() << " on DDS domain " << coupling::resolve_dds_domain(-1)
+            << ", " << settings.total_steps << " steps of " << settings.dt_s * 1e3 << " ms ("
+            << 360.0 / settings.steps_per_revolution << " deg)\n";
+  coupling::Coordinator coordinator(transport, settings, &recorder);
+  const auto outcome = coordinator.run(&interrupted);
+  recorder.flush();
+  std::cerr << "\ncoordinator: " << (outcome.ok() ? "" : "STOPPED: ") << outcome.message << '\n';
+  switch (outcome.kind) {
+    case coupling::RunOutcome::Kind::kCompleted:
+    case coupling::RunOutcome::Kind::kPeriodic: return 0;
+    case coupling::RunOutcome::Kind::kInterrupted: return 130;
+    case coupling::RunOutcome::Kind::kFailed: return 3;
+  }
+  return 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const auto args = app::parse_args(argc, argv, {"--run-id", "--out", "--progress", "--validate"}, {"--help", "--version"});
+    if (args.has("--help")) return std::cout << kUsage, 0;
+    if (args.has("--version")) return std::cout << app::version_string() << '\n', 0;
+    if (args.has("--validate")) return config::validate_command("rotor-coordinator", args.get("--validate"), nullptr);
+    if (args.positional.size() != 1) return std::cerr << kUsage, 2;
+    return run(args);
+  } catch (const std::exception& e) {
+    std::cerr << "rotor-coordinator: " << e.what() << '\n';
+    return 2;
+  }
+}

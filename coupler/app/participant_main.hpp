@@ -1,0 +1,25 @@
+// The common main() of the built-in participant programs: arguments, joining, case checks, checkpoints.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "app_common.hpp"
+#include "rotor/coupling/nodes.hpp"
+
+namespace rotor::app {
+
+struct ParticipantProgram {
+  std::string program;  ///< e.g. "rotor-mock-flow"
+  std::string default_name;
+  std::string role;     ///< "flow" or "structure"
+  config::Usage usage;  ///< sections of the case this participant needs
+  /// Runs the command loop after join; `timeout` bounds every wait for the coordinator.
+  std::function<void(coupling::Participant&, const config::Case&, coupling::Duration timeout,
+                     const coupling::NodeHooks&)>
+      serve;
+};
+
+int participant_main(int argc, char** argv, const ParticipantProgram& prog);
+
+}  // namespace rotor::app

@@ -1,0 +1,17 @@
+// rotor-test-structure: the linear test structure node (diagonal compliance per station). Its coupled
+// response with the mock flow is known in closed form; the tests and the demo case use it.
+#include "participant_main.hpp"
+
+int main(int argc, char** argv) {
+  rotor::app::ParticipantProgram prog;
+  prog.program = "rotor-test-structure";
+  prog.default_name = "structure";
+  prog.role = "structure";
+  prog.usage = {true, false, false, true};
+  prog.serve = [](rotor::coupling::Participant& p, const rotor::config::Case& c, rotor::coupling::Duration t,
+                  const rotor::coupling::NodeHooks& hooks) {
+    rotor::coupling::LinearTestStructure model(rotor::app::linear_structure_settings(c));
+    rotor::coupling::run_linear_structure_node(p, model, t, hooks);
+  };
+  return rotor::app::participant_main(argc, argv, prog);
+}

@@ -1,0 +1,91 @@
+// Starts the project's programs as real child processes for the integration tests: every wait is bounded.
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace rotor::testing {
+
+struct Process {
+  pid_t pid = -1;
+  std::string stderr_path;
+  int status = 0;
+  bool finished = false;
+
+  /// Waits at most `timeout`; kills the process group when it overruns (the test then fails on status).
+  bool wait(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (waitpid(pid, &status, WNOHANG) == pid) return finished = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    return false;
+  }
+  int exit_code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+  bool crashed() const { return WIFSIGNALED(status); }
+  std::string stderr_text() const {
+    std::ifstream in(stderr_path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+};
+
+inline std::string bin(const std::string& program) { return std::string(ROTOR_BIN_DIR) + "/" + program; }
+
+/// Starts argv[0] with stdout and stderr to `stderr_path`.
+inline Process start(const std::vector<std::string>& argv, const std::string& stderr_path) {
+  Process p;
+  p.stderr_path = stderr_path;
+  p.pid = fork();
+  if (p.pid == 0) {
+    const int fd = open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  return p;
+}
+
+/// A fresh temporary directory per test.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("rotor-test-" + name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// Numeric CSV (header skipped): rows of doubles.
+inline std::vector<std::vector<double>> read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace rotor::testing
