@@ -17,6 +17,10 @@ std::string usage_text(const ParticipantProgram& p) {
          "Joins run ID (started by rotor-run or rotor-coordinator) and receives the case from the coordinator.\n";
 }
 
+std::string checkpoint_path(const std::string& dir, const std::string& name, std::int64_t step) {
+  return dir + "/checkpoints/" + name + "_step" + std::to_string(step) + ".pb";
+}
+
 void save_checkpoint(const std::string& dir, const coupling::Participant& p, std::int64_t step,
                      const coupling::BladeMotion& state) {
   config::Checkpoint cp;
@@ -31,8 +35,25 @@ void save_checkpoint(const std::string& dir, const coupling::Participant& p, std
   q->set_name("motion");
   const auto packed = state.pack();
   q->mutable_values()->Add(packed.begin(), packed.end());
-  const std::string path = dir + "/checkpoints/" + p.info().name + "_step" + std::to_string(step) + ".pb";
-  write_file(path, cp.SerializeAsString());
+  write_file(checkpoint_path(dir, p.info().name, step), cp.SerializeAsString());
+}
+
+coupling::BladeMotion load_checkpoint(const std::string& dir, const coupling::Participant& p, std::int64_t step) {
+  const std::string path = checkpoint_path(dir, p.info().name, step);
+  std::ifstream in(path, std::ios::binary);
+  config::Checkpoint cp;
+  if (!in || !cp.ParseFromIstream(&in)) throw std::runtime_error("cannot read checkpoint " + path);
+  coupling::BladeMotion m;
+  for (const auto& v : cp.vectors())
+    if (v.name() == "r_m") m.resize(v.values_size()), m.r_m.assign(v.values().begin(), v.values().end());
+  for (const auto& v : cp.vectors())
+    if (v.name() == "motion") {
+      if (static_cast<std::size_t>(v.values_size()) != 12 * m.size())
+        throw std::runtime_error(path + ": motion vector does not match its stations");
+      m.unpack({v.values().begin(), v.values().end()});
+    }
+  m.time_s = cp.time();
+  return m;
 }
 
 int serve(const Args& args, const ParticipantProgram& prog) {
@@ -60,6 +81,7 @@ int serve(const Args& args, const ParticipantProgram& prog) {
   std::cerr << prog.program << ": joined run " << run_id << " as '" << p.info().name << "' (case " << c.name() << ")\n";
   coupling::NodeHooks hooks;
   hooks.save_checkpoint = [&](std::int64_t step, const coupling::BladeMotion& s) { save_checkpoint(out, p, step, s); };
+  hooks.restore_checkpoint = [&](std::int64_t step) { return load_checkpoint(out, p, step); };
   const coupling::Duration timeout(static_cast<long>(c.coupling().timeout() * 4000));
   try {
     prog.serve(p, c, timeout, hooks);

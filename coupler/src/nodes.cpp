@@ -3,6 +3,24 @@
 #include <thread>
 
 namespace rotor::coupling {
+namespace {
+
+// Restores `state` from the checkpoint of `step`; reports an error (and returns false) when impossible.
+bool answer_restore(Participant& p, const NodeHooks& hooks, std::int64_t step, BladeMotion& state) {
+  if (!hooks.restore_checkpoint) {
+    p.fail("restore requested but this participant was started without checkpoint storage");
+    return false;
+  }
+  try {
+    state = hooks.restore_checkpoint(step);
+  } catch (const std::exception& e) {
+    p.fail(std::string("restore of step ") + std::to_string(step) + " failed: " + e.what());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 void run_mock_flow_node(Participant& p, const MockFlowSettings& s, Duration timeout, const NodeHooks& hooks) {
   p.ready();
@@ -18,6 +36,8 @@ void run_mock_flow_node(Participant& p, const MockFlowSettings& s, Duration time
       p.write(std::move(f));
     } else if (cmd->action == Action::kCheckpoint && hooks.save_checkpoint) {
       hooks.save_checkpoint(cmd->step, last);
+    } else if (cmd->action == Action::kRestore) {
+      if (!answer_restore(p, hooks, cmd->step, last)) continue;
     }
     p.done();
   }
@@ -45,6 +65,10 @@ void run_linear_structure_node(Participant& p, const LinearTestStructure& model,
       p.write(end);
     } else if (cmd->action == Action::kCheckpoint && hooks.save_checkpoint) {
       hooks.save_checkpoint(cmd->step, end);
+    } else if (cmd->action == Action::kRestore) {
+      if (!answer_restore(p, hooks, cmd->step, end)) continue;
+      state = end;
+      state_step = cmd->step;
     }
     p.done();
   }

@@ -1,3 +1,8 @@
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <mutex>
+
 #include "coupling_scheme_cases.hpp"
 #include "rotor/coupling/memory_transport.hpp"
 
@@ -46,4 +51,173 @@ TEST(CouplingMemory, AKilledParticipantStopsTheRunNamingIt) {
   EXPECT_GT(r.outcome.step, 0);
   EXPECT_NE(r.outcome.message.find("structure"), std::string::npos);
   EXPECT_NE(r.outcome.message.find("step " + std::to_string(r.outcome.step)), std::string::npos);
+}
+
+TEST(CouplingMemory, AParticipantThatHangsPastTheTimeoutStopsTheRun) {
+  auto p = linear_problem(-0.4, 10);
+  p.flow.solve_delay_s = 1.0;
+  p.coupling.timeout = Duration(200);
+  const auto r = run_coupled(memory_factory("run-hang"), p);
+  EXPECT_EQ(r.outcome.kind, RunOutcome::Kind::kFailed);
+  EXPECT_EQ(r.outcome.participant, "flow");
+  EXPECT_EQ(r.outcome.step, 0);
+  EXPECT_NE(r.outcome.message.find("did not answer"), std::string::npos) << r.outcome.message;
+}
+
+TEST(CouplingMemory, NonFiniteLoadsStopTheRunNamingTheSender) {
+  auto p = linear_problem(-0.4, 10);
+  p.flow.components[0].mean = std::nan("");
+  const auto r = run_coupled(memory_factory("run-nan"), p);
+  EXPECT_EQ(r.outcome.kind, RunOutcome::Kind::kFailed);
+  EXPECT_EQ(r.outcome.participant, "flow");
+  EXPECT_NE(r.outcome.message.find("NaN"), std::string::npos) << r.outcome.message;
+}
+
+TEST(CouplingMemory, CheckpointsAreCommandedAtRevolutionBoundaries) {
+  auto bus = std::make_shared<MemoryBus>();
+  auto p = linear_problem(-0.4, 36 * 3);
+  p.coupling.checkpoint_revolutions = 1;
+  std::vector<std::int64_t> saved;
+  std::mutex m;
+  auto make = [bus](Subscriptions s) { return std::make_unique<MemoryTransport>(bus, "run-cp", s); };
+  auto flow_t = make(participant_subscriptions("flow"));
+  auto struct_t = make(participant_subscriptions("structure"));
+  auto coord_t = make(coordinator_subscriptions());
+  NodeHooks hooks;
+  hooks.save_checkpoint = [&](std::int64_t step, const BladeMotion&) {
+    std::lock_guard lock(m);
+    saved.push_back(step);
+  };
+  std::thread flow([&] {
+    Participant part(*flow_t, {"flow", "flow"});
+    part.join(Duration(5000));
+    run_mock_flow_node(part, p.flow, Duration(5000), hooks);
+  });
+  std::thread structure([&] {
+    Participant part(*struct_t, {"structure", "structure"});
+    part.join(Duration(5000));
+    run_linear_structure_node(part, LinearTestStructure(p.structure), Duration(5000), hooks);
+  });
+  const auto outcome = Coordinator(*coord_t, p.coupling).run();
+  flow.join();
+  structure.join();
+  ASSERT_TRUE(outcome.ok()) << outcome.message;
+  std::sort(saved.begin(), saved.end());
+  EXPECT_EQ(saved, (std::vector<std::int64_t>{36, 36, 72, 72}));  // both participants, after revolutions 1, 2
+}
+
+TEST(ParticipantApi, MisuseIsCaughtWithAClearMessage) {
+  auto bus = std::make_shared<MemoryBus>();
+  MemoryTransport t(bus, "run-misuse", participant_subscriptions("structure"));
+  Participant p(t, {"structure", "structure"});
+  EXPECT_THROW(p.ready(), std::logic_error);          // ready before join
+  EXPECT_THROW(p.read_loads(Duration(1)), std::logic_error);
+  EXPECT_THROW(Participant(t, {"coordinator", "structure"}), std::invalid_argument);
+  EXPECT_THROW(Participant(t, {"x", "aero"}), std::invalid_argument);
+  EXPECT_THROW(p.join(Duration(50)), CouplingTimeout);  // no coordinator: a timeout, not a hang
+}
+
+TEST(MockFlow, LoadTableInterpolatesInTimeAndRadius) {
+  const std::string path = ::testing::TempDir() + "/loads.csv";
+  {
+    std::ofstream f(path);
+    f << "time_s,r_m,fx,fy,fz,mx,my,mz\n0,1,0,0,10,0,0,0\n0,2,0,0,20,0,0,0\n1,1,0,0,30,1,0,0\n1,2,0,0,40,1,0,0\n";
+  }
+  const auto table = LoadTable::read_csv(path);
+  EXPECT_DOUBLE_EQ(table.at(0.5, 1.5)[2], 25.0);
+  EXPECT_DOUBLE_EQ(table.at(0.25, 1.0)[2], 15.0);
+  EXPECT_DOUBLE_EQ(table.at(5.0, 2.0)[2], 40.0);  // held after the end
+  EXPECT_DOUBLE_EQ(table.at(0.5, 1.5)[3], 0.5);
+  {
+    std::ofstream f(path);
+    f << "time_s,r_m,fx,fy,fz,mx,my,mz\n0,1,0,0,ten,0,0,0\n";
+  }
+  try {
+    LoadTable::read_csv(path);
+    ADD_FAILURE() << "a bad cell must be reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MockFlow, AnalyticShapesAndFeedback) {
+  MockFlowSettings s;
+  s.root_radius = 1;
+  s.tip_radius = 3;
+  s.stations = {1, 2, 3};
+  s.components = {{2, MockLoadComponent::Shape::kQuadratic, 100, 10, 0},
+                  {3, MockLoadComponent::Shape::kElliptic, -2, 0, 1}};
+  s.flap_gain = -50;
+  BladeMotion m;
+  m.resize(2);
+  m.r_m = {1, 3};
+  m.w = {0, 0.2};
+  const auto f = mock_loads(s, 0, 0.0, m);
+  EXPECT_DOUBLE_EQ(f.fz[1], 0.25 * 110 - 50 * 0.1);
+  EXPECT_DOUBLE_EQ(f.fz[2], 110 - 50 * 0.2);
+  EXPECT_DOUBLE_EQ(f.mx[0], -2.0);   // elliptic: 1 at the root
+  EXPECT_DOUBLE_EQ(f.mx[2], 0.0);    // and 0 at the tip
+}
+
+// Drives a linear structure node by hand: checkpoint, a step, restore, the same step again.
+TEST(Nodes, RestoreReturnsTheStructureToItsCheckpoint) {
+  auto bus = std::make_shared<MemoryBus>();
+  MemoryTransport hub(bus, "run-restore", coordinator_subscriptions());
+  MemoryTransport node_t(bus, "run-restore", participant_subscriptions("structure"));
+  auto p = linear_problem(-0.4, 1);
+  std::map<std::int64_t, BladeMotion> store;
+  NodeHooks hooks;
+  hooks.save_checkpoint = [&](std::int64_t step, const BladeMotion& s) { store[step] = s; };
+  hooks.restore_checkpoint = [&](std::int64_t step) { return store.at(step); };
+  RunSetup setup;
+  setup.run_id = "run-restore";
+  hub.publish(setup);
+  std::thread node([&] {
+    Participant part(node_t, {"structure", "structure"});
+    part.join(Duration(2000));
+    run_linear_structure_node(part, LinearTestStructure(p.structure), Duration(2000), hooks);
+  });
+  auto send = [&](std::int64_t n, Action a, double scale) {
+    if (a == Action::kSolve) {
+      BladeLoads f;
+      f.run_id = "run-restore";
+      f.origin = kCoordinatorName;
+      f.step = n;
+      f.resize(p.structure.stations.size());
+      f.r_m = p.structure.stations;
+      for (auto& v : f.fz) v = 100 * scale;
+      hub.publish(f);
+    }
+    StepCommand c;
+    c.run_id = "run-restore";
+    c.target = "structure";
+    c.step = n;
+    c.action = a;
+    c.dt_s = 0.01;
+    hub.publish(c);
+    ParticipantStatus st;
+    while (hub.take(st, Duration(2000)))
+      if (st.state == State::kDone || st.state == State::kError) return st.state;
+    return State::kError;
+  };
+  BladeMotion m;
+  ASSERT_TRUE(hub.take(m, Duration(2000)));  // initial motion
+  ASSERT_EQ(send(0, Action::kSolve, 1.0), State::kDone);
+  ASSERT_TRUE(hub.take(m, Duration(2000)));
+  ASSERT_EQ(send(1, Action::kCheckpoint, 0), State::kDone);
+  ASSERT_EQ(send(1, Action::kSolve, 2.0), State::kDone);
+  ASSERT_TRUE(hub.take(m, Duration(2000)));
+  const double after_first = m.dw.back();
+  ASSERT_EQ(send(2, Action::kSolve, 3.0), State::kDone);  // moves on...
+  ASSERT_TRUE(hub.take(m, Duration(2000)));
+  ASSERT_EQ(send(1, Action::kRestore, 0), State::kDone);  // ...and back to the start of step 1
+  ASSERT_EQ(send(1, Action::kSolve, 2.0), State::kDone);
+  ASSERT_TRUE(hub.take(m, Duration(2000)));
+  EXPECT_DOUBLE_EQ(m.dw.back(), after_first);  // the rate depends on the restored start state
+  StepCommand stop;
+  stop.run_id = "run-restore";
+  stop.target = kAllTargets;
+  stop.action = Action::kStop;
+  hub.publish(stop);
+  node.join();
 }

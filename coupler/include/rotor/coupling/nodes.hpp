@@ -14,6 +14,9 @@ namespace rotor::coupling {
 struct NodeHooks {
   /// Saves the full state at the start of `step` (checkpoint command); may be empty.
   std::function<void(std::int64_t step, const BladeMotion& state)> save_checkpoint;
+  /// Returns the state saved at `step` (restore command); without it a restore command is answered
+  /// with an error.
+  std::function<BladeMotion(std::int64_t step)> restore_checkpoint;
 };
 
 void run_mock_flow_node(Participant& p, const MockFlowSettings& s, Duration timeout, const NodeHooks& hooks = {});
