@@ -1,1 +1,9 @@
-# placeholder: filled by its component
+# rotor::flow - pure-numerics full-potential flow solver (no DDS, no protobuf).
+add_library(rotor_flow
+  src/grid.cpp
+  src/potential_solver.cpp
+  src/loads.cpp)
+add_library(rotor::flow ALIAS rotor_flow)
+target_include_directories(rotor_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(rotor_flow PUBLIC cxx_std_20)
+target_link_libraries(rotor_flow PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

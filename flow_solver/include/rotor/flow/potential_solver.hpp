@@ -1,0 +1,151 @@
+#pragma once
+// Conservative full-potential solver on a structured (moving) grid: the numerical core.
+//
+// Equation (non-dimensional, blade-fixed frame, absolute potential Phi, see flow-methods.md 1.2):
+//   d/dtau(rho/J) + sum_k d/dxi_k (rho U_k / J) = 0,   U_k = grad(xi_k) . (grad Phi - V_f - xdot_g)
+//   rho = {1 - (g-1) [Phi_t + |q|^2/2 - |V_f|^2/2]}^(1/(g-1)),  q = grad Phi - V_f,
+//   Phi_t = Phi_tau - xdot_g . grad Phi
+// V_f = V_hub + Omega z x r is the velocity of the blade frame relative to still air; xdot_g is the grid
+// velocity relative to the blade frame (deformation, prescribed motion).
+//
+// Discretisation: node-based, fluxes at half points with metrics from averaged central differences
+// (exact discrete metric identity in 2-D); a frame-velocity divergence correction and a geometric
+// conservation law volume make Phi = 0, rho = 1 an exact discrete solution on any moving grid.
+// Holst-Ballhaus artificial density switched on the RELATIVE Mach number. Time-linearised density,
+// approximate factorisation (xi, eta [, zeta] tridiagonal sweeps) with upwinded convective terms, Newton
+// sub-iterations on the unfactored residual N (BDF1 or BDF2). Steady mode: same factors, no time term,
+// cycled pseudo time steps.
+//
+// Call sequence:
+//   PotentialSolver s(grid, frame, options);
+//   (optionally set Phi on Fixed boundaries via phi(), then refresh())
+//   steady:   s.solve_steady(max_iter, tol, &history)
+//   unsteady: per step: [s.set_frame(...)] [s.set_grid_positions(x_next)] s.step(&history)
+#include <vector>
+
+#include "rotor/flow/grid.hpp"
+#include "rotor/flow/types.hpp"
+
+namespace rotor::flow {
+
+/// Rigid motion of the blade frame relative to still air (non-dimensional).
+struct FrameMotion {
+  Vec3 hub_velocity{};  ///< velocity of the frame origin, in frame axes
+  double omega = 0.0;   ///< rotation rate about +z (Omega c / a_inf)
+  Vec3 at(const Vec3& x) const { return hub_velocity + cross(Vec3{0, 0, omega}, x); }
+};
+
+struct SolverOptions {
+  FarFieldType far_field = FarFieldType::Characteristic;
+  TimeScheme time_scheme = TimeScheme::BDF2;
+  double dt = 0.05;             ///< physical time step (nd, c / a_inf)
+  int newton_iterations = 4;    ///< sub-iterations per step
+  double newton_drop = 1e-3;    ///< stop sub-iterating when ||N|| fell by this factor
+  double nu_c = 1.5;            ///< artificial density coefficient C
+  double mach_c = 0.95;         ///< switching Mach number M_c
+  bool bias_span = true;        ///< also bias density in zeta (3-D)
+  double steady_dt_min = 0.05;  ///< pseudo time step cycle (steady mode), geometric
+  double steady_dt_max = 20.0;
+  int steady_cycle = 8;
+  double divergence_limit = 1e8;  ///< residual growth factor treated as divergence
+};
+
+struct IterationRecord {
+  int step = 0;
+  int iteration = 0;
+  double residual_l2 = 0.0;   ///< RMS of J-scaled mass residual over solved nodes
+  double residual_max = 0.0;
+  double dphi_max = 0.0;
+  int supersonic_points = 0;
+};
+
+class PotentialSolver {
+ public:
+  /// @throws std::invalid_argument for an inconsistent grid or options (names the field).
+  PotentialSolver(Grid grid, FrameMotion frame, SolverOptions options);
+
+  const Grid& grid() const { return g_; }
+  const SolverOptions& options() const { return opt_; }
+  SolverOptions& options() { return opt_; }
+  double time() const { return time_; }
+  int step_index() const { return nstep_; }
+
+  /// Potential at every stored node (ghost row included, index Grid::idx). Writable so that tests can
+  /// set Dirichlet data on Fixed boundaries or an initial field; call refresh() afterwards.
+  std::vector<double>& phi() { return phi_; }
+  const std::vector<double>& phi() const { return phi_; }
+  const std::vector<double>& density() const { return rho_; }
+  /// Local relative Mach number |grad Phi - V_f| / a at a node.
+  double mach(std::size_t n) const;
+  /// Velocity relative to the blade frame surface/grid, q = grad Phi - V_f, at a node.
+  Vec3 relative_velocity(std::size_t n) const;
+  /// Potential jump Gamma = Phi_upper - Phi_lower per (i,k) for cut nodes (upper index i).
+  const std::vector<double>& circulation() const { return gamma_; }
+  const FrameMotion& frame() const { return frame_; }
+
+  /// Recompute ghosts, circulation and density from the current Phi.
+  void refresh();
+  /// Set the frame motion for the next step (forward flight: hub velocity in blade axes).
+  void set_frame(const FrameMotion& f);
+  /// Grid node positions (size Grid::size(), ghost row ignored) at the END of the next step. Grid
+  /// velocities follow by finite difference over dt; metrics and the GCL volume are updated.
+  void set_grid_positions(const std::vector<Vec3>& x_next);
+
+  /// Steady solution by cycled pseudo time stepping. tolerance on residual_l2 relative to the first.
+  SolveStatus solve_steady(int max_iterations, double tolerance, std::vector<IterationRecord>* history = nullptr);
+  /// One physical time step of size options().dt with Newton sub-iterations.
+  SolveStatus step(std::vector<IterationRecord>* history = nullptr);
+  /// Last evaluated residual (RMS, J-scaled).
+  double residual_l2() const { return last_res_; }
+
+ private:
+  struct Faces {  // face between node n and n + e_d, stored at n
+    std::vector<double> a0, a1, a2;  // flux coefficients S_d . S_m / vol
+    std::vector<double> w;           // total volume flux of (V_f + xdot) through the face
+    std::vector<double> wg;          // grid-velocity part (GCL)
+  };
+  void compute_metrics();
+  void compute_frame_terms();
+  void differences(const std::vector<double>& f, std::vector<double> (&d)[3]) const;
+  void update_ghost_phi();
+  void update_circulation(bool steady);
+  void enforce_cut_jumps();
+  void apply_boundary_conditions(bool steady);
+  void compute_density(bool steady);
+  double evaluate_residual(bool steady, IterationRecord& rec);
+  void factor_and_solve(double dtau);
+  Vec3 node_gradient(std::size_t n) const;
+  bool solved(int i, int j, int k) const;
+  double phi_far(std::size_t n) const;
+  SolveStatus check_and_restore(const std::vector<double>& backup, double res0, double res);
+
+  Grid g_;
+  FrameMotion frame_;
+  SolverOptions opt_;
+  int dims_ = 2;
+  double time_ = 0.0;
+  int nstep_ = 0;
+  double last_res_ = 0.0;
+  double dtau_eff_ = 0.05;  // 1 / c_t of the current step
+  // node metrics
+  std::vector<Vec3> s0_, s1_, s2_;
+  std::vector<double> vol_geo_;
+  std::vector<double> vol_, vol_n_, vol_nm1_;  // GCL volumes at n+1, n, n-1
+  std::vector<double> div_frame_;  // discrete divergence of the frame-velocity flux per node
+  std::vector<double> div_grid_;   // discrete divergence of the grid-velocity flux per node
+  Faces f_[3];
+  // state
+  std::vector<double> phi_, phi_n_, phi_nm1_, mass_n_, mass_nm1_;
+  std::vector<double> rho_, nu_, a2_, res_, rhs_, dphi_;
+  std::vector<double> dphi_d_[3];  // node differences of Phi
+  std::vector<double> rt_[3];      // biased face density per direction
+  std::vector<double> uc_[3];      // node contravariant relative velocities
+  std::vector<double> gamma_, gamma_n_, gamma_nm1_;
+  std::vector<double> mass_cur_;
+  std::vector<Vec3> grad_;  // node gradient of Phi (last density evaluation)
+  std::vector<double> fixed_values_;
+  bool have_nm1_ = false;
+  bool grid_moving_ = false;
+};
+
+}  // namespace rotor::flow

@@ -1,0 +1,702 @@
+#include "rotor/flow/potential_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <cstdlib>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace rotor::flow {
+namespace {
+
+constexpr double kGm1 = kGamma - 1.0;
+constexpr double kArgFloor = 1e-3;  // floor of the Bernoulli bracket (vacuum guard)
+
+template <class T>
+T diff(const std::vector<T>& f, const Grid& g, int i, int j, int k, int d) {
+  int a[3] = {i, j, k}, b[3] = {i, j, k};
+  const int lo[3] = {0, -1, 0}, hi[3] = {g.ni - 1, g.nj - 1, g.nk - 1};
+  double w = 0.5;
+  if (a[d] > lo[d]) --a[d]; else w = 1.0;
+  if (b[d] < hi[d]) ++b[d]; else w = 1.0;
+  return (f[g.idx(b[0], b[1], b[2])] - f[g.idx(a[0], a[1], a[2])]) * w;
+}
+
+// Thomas algorithm, in place on r. a: sub, b: diag, c: super.
+void thomas(std::vector<double>& a, std::vector<double>& b, std::vector<double>& c, std::vector<double>& r, int n) {
+  for (int m = 1; m < n; ++m) {
+    const double w = a[m] / b[m - 1];
+    b[m] -= w * c[m - 1];
+    r[m] -= w * r[m - 1];
+  }
+  r[n - 1] /= b[n - 1];
+  for (int m = n - 2; m >= 0; --m) r[m] = (r[m] - c[m] * r[m + 1]) / b[m];
+}
+
+double wrap_pi(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+}  // namespace
+
+PotentialSolver::PotentialSolver(Grid grid, FrameMotion frame, SolverOptions options)
+    : g_(std::move(grid)), frame_(frame), opt_(options) {
+  if (g_.ni < 3 || g_.nj < 3 || g_.nk < 1 || g_.x.size() != g_.size())
+    throw std::invalid_argument("PotentialSolver: grid sizes inconsistent with the coordinate array");
+  if (!g_.two_d)
+    throw std::invalid_argument(
+        "PotentialSolver: 3-D grids are not supported yet (tip-slit fold line); use a 2-D grid");
+  if (opt_.dt <= 0) throw std::invalid_argument("SolverOptions.dt must be > 0");
+  if (opt_.newton_iterations < 1) throw std::invalid_argument("SolverOptions.newton_iterations must be >= 1");
+  if (opt_.steady_cycle < 1 || opt_.steady_dt_min <= 0 || opt_.steady_dt_max < opt_.steady_dt_min)
+    throw std::invalid_argument("SolverOptions.steady_*: need cycle >= 1 and 0 < dt_min <= dt_max");
+  if (opt_.nu_c < 0 || opt_.mach_c <= 0) throw std::invalid_argument("SolverOptions.nu_c >= 0 and mach_c > 0 required");
+  dims_ = g_.two_d ? 2 : 3;
+  const std::size_t N = g_.size();
+  if (g_.xdot.size() != N) g_.xdot.assign(N, Vec3{});
+  if (g_.x_ref.size() != N) g_.x_ref = g_.x;
+  phi_.assign(N, 0.0);
+  rho_.assign(N, 1.0);
+  nu_.assign(N, 0.0);
+  a2_.assign(N, 1.0);
+  res_.assign(N, 0.0);
+  rhs_.assign(N, 0.0);
+  dphi_.assign(N, 0.0);
+  grad_.assign(N, Vec3{});
+  for (auto& v : dphi_d_) v.assign(N, 0.0);
+  for (auto& v : rt_) v.assign(N, 1.0);
+  for (auto& v : uc_) v.assign(N, 0.0);
+  gamma_.assign(static_cast<std::size_t>(g_.ni) * g_.nk, 0.0);
+  gamma_n_ = gamma_nm1_ = gamma_;
+  g_.update_ghost_coordinates();
+  compute_metrics();
+  compute_frame_terms();
+  for (int k = 0; k < g_.nk; ++k)
+    for (int j = 0; j < g_.nj; ++j)
+      for (int i = 0; i < g_.ni; ++i)
+        if (!(vol_geo_[g_.idx(i, j, k)] > 0.0))
+          throw std::invalid_argument("PotentialSolver: grid is folded or left-handed at (i,j,k) = (" +
+                                      std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) +
+                                      "); (xi, eta, zeta) must be right-handed");
+  vol_ = vol_geo_;
+  vol_n_ = vol_nm1_ = vol_;
+  refresh();
+  phi_n_ = phi_nm1_ = phi_;
+}
+
+bool PotentialSolver::solved(int i, int j, int k) const {
+  if (i <= 0 || i >= g_.ni - 1 || j < 0 || j >= g_.nj - 1) return false;
+  if (dims_ == 3 && (k <= 0 || k >= g_.nk - 1)) return false;
+  if (j == 0 && g_.jmin[g_.sidx(i, k)] == JminType::Fixed) return false;
+  return true;
+}
+
+void PotentialSolver::compute_metrics() {
+  const Grid& g = g_;
+  const std::size_t N = g.size();
+  std::vector<Vec3> dx[3];
+  for (int d = 0; d < 3; ++d) dx[d].assign(N, Vec3{});
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = -1; j < g.nj; ++j)
+      for (int i = 0; i < g.ni; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        dx[0][n] = diff(g.x, g, i, j, k, 0);
+        dx[1][n] = diff(g.x, g, i, j, k, 1);
+        dx[2][n] = dims_ == 2 ? Vec3{1, 0, 0} : diff(g.x, g, i, j, k, 2);
+      }
+  s0_.assign(N, Vec3{}); s1_.assign(N, Vec3{}); s2_.assign(N, Vec3{});
+  vol_geo_.assign(N, 1.0);
+  for (std::size_t n = 0; n < N; ++n) {
+    s0_[n] = cross(dx[1][n], dx[2][n]);
+    s1_[n] = cross(dx[2][n], dx[0][n]);
+    s2_[n] = cross(dx[0][n], dx[1][n]);
+    vol_geo_[n] = dot(dx[0][n], s0_[n]);
+  }
+  for (int d = 0; d < 3; ++d) {
+    Faces& F = f_[d];
+    F.a0.assign(N, 0.0); F.a1.assign(N, 0.0); F.a2.assign(N, 0.0);
+    if (d == 2 && dims_ == 2) continue;
+    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
+        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
+          const std::size_t n = g.idx(i, j, k);
+          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
+          Vec3 t[3];
+          for (int m = 0; m < 3; ++m) t[m] = (m == d) ? g.x[e] - g.x[n] : 0.5 * (dx[m][n] + dx[m][e]);
+          const Vec3 S[3] = {cross(t[1], t[2]), cross(t[2], t[0]), cross(t[0], t[1])};
+          const double v = dot(t[0], S[0]);
+          F.a0[n] = dot(S[d], S[0]) / v;
+          F.a1[n] = dot(S[d], S[1]) / v;
+          F.a2[n] = dot(S[d], S[2]) / v;
+        }
+  }
+  // Face area vectors are needed again for the frame/grid fluxes: recompute there (cheap).
+}
+
+void PotentialSolver::compute_frame_terms() {
+  const Grid& g = g_;
+  const std::size_t N = g.size();
+  std::vector<Vec3> dx[3];
+  for (int d = 0; d < 3; ++d) dx[d].assign(N, Vec3{});
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = -1; j < g.nj; ++j)
+      for (int i = 0; i < g.ni; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        dx[0][n] = diff(g.x, g, i, j, k, 0);
+        dx[1][n] = diff(g.x, g, i, j, k, 1);
+        dx[2][n] = dims_ == 2 ? Vec3{1, 0, 0} : diff(g.x, g, i, j, k, 2);
+      }
+  std::vector<double> wf[3];
+  for (int d = 0; d < 3; ++d) {
+    Faces& F = f_[d];
+    F.w.assign(N, 0.0); F.wg.assign(N, 0.0); wf[d].assign(N, 0.0);
+    if (d == 2 && dims_ == 2) continue;
+    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
+        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
+          const std::size_t n = g.idx(i, j, k);
+          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
+          Vec3 t[3];
+          for (int m = 0; m < 3; ++m) t[m] = (m == d) ? g.x[e] - g.x[n] : 0.5 * (dx[m][n] + dx[m][e]);
+          const Vec3 S = cross(t[(d + 1) % 3], t[(d + 2) % 3]);
+          const Vec3 xm = 0.5 * (g.x[n] + g.x[e]);
+          wf[d][n] = dot(S, frame_.at(xm));
+          F.wg[n] = dot(S, 0.5 * (g.xdot[n] + g.xdot[e]));
+          F.w[n] = wf[d][n] + F.wg[n];
+        }
+  }
+  // Discrete divergences with the same stencil as the mass flux (wall reflection in eta).
+  div_frame_.assign(N, 0.0);
+  div_grid_.assign(N, 0.0);
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = 0; j < g.nj; ++j)
+      for (int i = 0; i < g.ni; ++i) {
+        if (!solved(i, j, k)) continue;
+        const std::size_t n = g.idx(i, j, k);
+        const bool wall = j == 0 && g.jmin[g.sidx(i, k)] == JminType::Wall;
+        double df = 0, dg = 0;
+        for (int d = 0; d < dims_; ++d) {
+          const std::size_t m = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
+          if (d == 1 && wall) {
+            df += 2 * wf[d][n]; dg += 2 * f_[d].wg[n];
+          } else {
+            df += wf[d][n] - wf[d][m]; dg += f_[d].wg[n] - f_[d].wg[m];
+          }
+        }
+        div_frame_[n] = df;
+        div_grid_[n] = dg;
+      }
+}
+
+void PotentialSolver::set_frame(const FrameMotion& f) {
+  frame_ = f;
+  compute_frame_terms();
+}
+
+void PotentialSolver::set_grid_positions(const std::vector<Vec3>& x_next) {
+  if (x_next.size() != g_.size()) throw std::invalid_argument("set_grid_positions: size mismatch");
+  for (int k = 0; k < g_.nk; ++k)
+    for (int j = 0; j < g_.nj; ++j)
+      for (int i = 0; i < g_.ni; ++i) {
+        const std::size_t n = g_.idx(i, j, k);
+        g_.xdot[n] = (1.0 / opt_.dt) * (x_next[n] - g_.x[n]);
+        g_.x[n] = x_next[n];
+      }
+  g_.update_ghost_coordinates();
+  compute_metrics();
+  compute_frame_terms();
+  grid_moving_ = true;
+}
+
+Vec3 PotentialSolver::node_gradient(std::size_t n) const {
+  return (1.0 / vol_geo_[n]) * (dphi_d_[0][n] * s0_[n] + dphi_d_[1][n] * s1_[n] + dphi_d_[2][n] * s2_[n]);
+}
+
+double PotentialSolver::mach(std::size_t n) const {
+  const Vec3 q = relative_velocity(n);
+  return std::sqrt(dot(q, q) / std::max(a2_[n], 1e-12));
+}
+
+Vec3 PotentialSolver::relative_velocity(std::size_t n) const { return grad_[n] - frame_.at(g_.x[n]); }
+
+void PotentialSolver::update_ghost_phi() {
+  const Grid& g = g_;
+  for (int k = 0; k < g.nk; ++k)
+    for (int i = 0; i < g.ni; ++i) {
+      const JminType t = g.jmin[g.sidx(i, k)];
+      const std::size_t n0 = g.idx(i, 0, k), n1 = g.idx(i, 1, k), ng = g.idx(i, -1, k);
+      if (t == JminType::Cut) {
+        const int p = g.partner[i];
+        const double jump = i < g.ni / 2 ? gamma_[g.sidx(i, k)] : -gamma_[g.sidx(p, k)];
+        phi_[ng] = phi_[g.idx(p, 1, k)] + jump;
+      } else if (t == JminType::Wall) {
+        const double d0 = diff(phi_, g, i, 0, k, 0);
+        const double d2 = dims_ == 2 ? 0.0 : diff(phi_, g, i, 0, k, 2);
+        const Vec3& S1 = s1_[n0];
+        const Vec3 vs = frame_.at(g.x[n0]) + g.xdot[n0];
+        const double d1 =
+            (vol_geo_[n0] * dot(S1, vs) - dot(S1, s0_[n0]) * d0 - dot(S1, s2_[n0]) * d2) / dot(S1, S1);
+        phi_[ng] = phi_[n1] - 2.0 * d1;
+      } else {
+        phi_[ng] = 2.0 * phi_[n0] - phi_[n1];
+      }
+    }
+}
+
+void PotentialSolver::update_circulation(bool steady) {
+  const Grid& g = g_;
+  if (g.n_wake == 0) return;
+  const int iu = g.i_te_upper(), il = g.i_te_lower();
+  for (int k = 0; k < g.nk; ++k) {
+    double* G = &gamma_[g.sidx(0, k)];
+    if (g.jmin[g.sidx(iu + 1, k)] != JminType::Wall) {
+      for (int i = 0; i < g.ni; ++i) G[i] = 0.0;
+      continue;
+    }
+    // Kutta condition: the TE node pair is part of the cut (its equation straddles the cut, which
+    // forces smooth flow off the TE); the circulation is the jump of that pair.
+    const double gte = phi_[g.idx(iu, 0, k)] - phi_[g.idx(il, 0, k)];
+    G[iu] = gte;
+    for (int i = iu - 1; i >= 0; --i) {
+      if (steady) { G[i] = gte; continue; }
+      const std::size_t nu = g.idx(i, 0, k), nl = g.idx(g.partner[i], 0, k);
+      const Vec3 es = g.x[g.idx(i, 0, k)] - g.x[g.idx(i + 1, 0, k)];
+      const double ds = norm(es);
+      const Vec3 qm = 0.5 * (relative_velocity(nu) - g.xdot[nu] + relative_velocity(nl) - g.xdot[nl]);
+      const double ub = dot(qm, es) / ds;
+      const bool bdf2 = opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+      const double gs = bdf2 ? (4.0 * gamma_n_[g.sidx(i, k)] - gamma_nm1_[g.sidx(i, k)]) / 3.0
+                             : gamma_n_[g.sidx(i, k)];
+      const double ct = 1.0 / dtau_eff_;
+      if (ub <= 0) G[i] = (ct * gs) / ct;  // no convection against the cut direction
+      else G[i] = (ct * gs + ub / ds * G[i + 1]) / (ct + ub / ds);
+    }
+  }
+}
+
+void PotentialSolver::enforce_cut_jumps() {
+  const Grid& g = g_;
+  for (int k = 0; k < g.nk; ++k)
+    for (int i = 0; i < g.ni / 2; ++i) {
+      if (g.jmin[g.sidx(i, k)] != JminType::Cut) continue;
+      if (opt_.far_field == FarFieldType::Fixed && !solved(i, 0, k)) continue;
+      const int p = g.partner[i];
+      if (p == i) continue;
+      if (i == g.i_te_upper() && g.jmin[g.sidx(i + 1, k)] == JminType::Wall) continue;  // defines Gamma
+      const double G = gamma_[g.sidx(i, k)];
+      double& pu = phi_[g.idx(i, 0, k)];
+      double& pl = phi_[g.idx(p, 0, k)];
+      pu = 0.5 * (pu + pl + G);
+      pl = pu - G;
+    }
+}
+
+double PotentialSolver::phi_far(std::size_t n) const {
+  if (dims_ == 3 || g_.n_wake == 0) return 0.0;
+  const Grid& g = g_;
+  const double G = gamma_[g.sidx(0, 0)];  // circulation at the downstream end of the cut
+  if (G == 0.0) return 0.0;
+  const Vec3 qinf = -frame_.at(Vec3{0, 0, 0});
+  const double M = std::hypot(qinf.y, qinf.z);
+  const double beta = std::sqrt(std::max(1.0 - M * M, 0.01));
+  const Vec3 te = g.x[g.idx(g.i_te_upper(), 0, 0)];
+  const Vec3 end = g.x[g.idx(0, 0, 0)];
+  Vec3 ec = end - te;
+  ec *= 1.0 / norm(ec);
+  const Vec3 ecn{0.0, ec.z, -ec.y};
+  // vortex at the quarter chord
+  const Vec3 le = g.x[g.idx(g.ni / 2, 0, 0)];
+  const Vec3 c = le + 0.25 * (te - le);
+  const Vec3 r = g.x[n] - c;
+  const int i = static_cast<int>(n % g.ni);
+  const int j = static_cast<int>((n / g.ni) % (g.nj + 1)) - 1;
+  double ta = std::atan2(dot(r, ecn), dot(r, ec));
+  if (j <= 0 && (i < g.n_wake || i > g.ni - 1 - g.n_wake)) ta = i < g.ni / 2 ? 0.0 : 2 * kPi;
+  else if (ta < 0) ta += 2 * kPi;
+  Vec3 ed = M > 0 ? (1.0 / M) * qinf : ec;
+  const double delta = std::atan2(dot(ed, ecn), dot(ed, ec));
+  const double ts = ta - delta;
+  const double tpg = ts + wrap_pi(std::atan2(beta * std::sin(ts), std::cos(ts)) - ts);
+  return G * (0.5 - (tpg + delta) / (2 * kPi));
+}
+
+void PotentialSolver::apply_boundary_conditions(bool steady) {
+  if (opt_.far_field == FarFieldType::Fixed) return;
+  const Grid& g = g_;
+  const bool bdf2 = !steady && opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+  auto bc = [&](std::size_t b, std::size_t c) {
+    const double fb = phi_far(b), fc = phi_far(c);
+    if (opt_.far_field == FarFieldType::Dirichlet) {
+      phi_[b] = fb;
+      return;
+    }
+    Vec3 nvec = g.x[b] - g.x[c];
+    const double dn = norm(nvec);
+    nvec *= 1.0 / dn;
+    const double qn = dot(relative_velocity(b), nvec);
+    const double a = std::sqrt(std::max(a2_[b], 1e-12));
+    if (qn <= -a) {
+      phi_[b] = fb;
+      return;
+    }
+    const double pc = phi_[c] - fc;
+    if (steady) {
+      phi_[b] = fb + pc;
+      return;
+    }
+    const double ct = 1.0 / dtau_eff_;
+    const double ps = (bdf2 ? (4.0 * phi_n_[b] - phi_nm1_[b]) / 3.0 : phi_n_[b]) - fb;
+    const double cn = (qn + a) / dn;
+    phi_[b] = fb + (ct * ps + cn * pc) / (ct + cn);
+  };
+  for (int k = 0; k < g.nk; ++k) {
+    for (int j = 0; j < g.nj; ++j) {
+      bc(g.idx(0, j, k), g.idx(1, j, k));
+      bc(g.idx(g.ni - 1, j, k), g.idx(g.ni - 2, j, k));
+    }
+    for (int i = 1; i < g.ni - 1; ++i) bc(g.idx(i, g.nj - 1, k), g.idx(i, g.nj - 2, k));
+  }
+}
+
+void PotentialSolver::compute_density(bool steady) {
+  const Grid& g = g_;
+  for (int d = 0; d < 3; ++d)
+    for (int k = 0; k < g.nk; ++k)
+      for (int j = -1; j < g.nj; ++j)
+        for (int i = 0; i < g.ni; ++i)
+          dphi_d_[d][g.idx(i, j, k)] = (d == 2 && dims_ == 2) ? 0.0 : diff(phi_, g, i, j, k, d);
+  const bool bdf2 = !steady && opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+  const double dt = opt_.dt;
+  const double M2c = opt_.mach_c * opt_.mach_c;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = 0; j < g.nj; ++j)
+      for (int i = 0; i < g.ni; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        const Vec3 grad = node_gradient(n);
+        grad_[n] = grad;
+        const Vec3 vf = frame_.at(g.x[n]);
+        const Vec3 q = grad - vf;
+        double pt = 0.0;
+        if (!steady) {
+          pt = bdf2 ? (3.0 * phi_[n] - 4.0 * phi_n_[n] + phi_nm1_[n]) / (2.0 * dt) : (phi_[n] - phi_n_[n]) / dt;
+          pt -= dot(g.xdot[n], grad);
+        }
+        const double arg = std::max(kArgFloor, 1.0 - kGm1 * (pt + 0.5 * dot(q, q) - 0.5 * dot(vf, vf)));
+        a2_[n] = arg;
+        rho_[n] = arg * arg * std::sqrt(arg);  // arg^(1/(gamma-1)) = arg^2.5
+        const double M2 = dot(q, q) / arg;
+        nu_[n] = M2 > M2c ? std::min(1.0, opt_.nu_c * (1.0 - M2c / M2)) : 0.0;
+        const Vec3 qr = q - g.xdot[n];
+        uc_[0][n] = dot(s0_[n], qr) / vol_geo_[n];
+        uc_[1][n] = dot(s1_[n], qr) / vol_geo_[n];
+        uc_[2][n] = dims_ == 2 ? 0.0 : dot(s2_[n], qr) / vol_geo_[n];
+      }
+  for (int k = 0; k < g.nk; ++k)
+    for (int i = 0; i < g.ni; ++i) {
+      const std::size_t ng = g.idx(i, -1, k);
+      const std::size_t src = g.jmin[g.sidx(i, k)] == JminType::Cut ? g.idx(g.partner[i], 1, k) : g.idx(i, 1, k);
+      rho_[ng] = rho_[src];
+      nu_[ng] = nu_[src];
+      a2_[ng] = a2_[src];
+    }
+}
+
+void PotentialSolver::refresh() {
+  update_circulation(true);
+  enforce_cut_jumps();
+  update_ghost_phi();
+  compute_density(true);
+  mass_cur_.assign(g_.size(), 0.0);
+  for (std::size_t n = 0; n < g_.size(); ++n) mass_cur_[n] = rho_[n] * vol_[n];
+  mass_n_ = mass_nm1_ = mass_cur_;
+}
+
+double PotentialSolver::evaluate_residual(bool steady, IterationRecord& rec) {
+  const Grid& g = g_;
+  compute_density(steady);
+  const std::size_t N = g.size();
+  std::vector<double> flux[3], uf[3], rf[3];
+  for (int d = 0; d < dims_; ++d) {
+    flux[d].assign(N, 0.0); uf[d].assign(N, 0.0); rf[d].assign(N, 1.0);
+    const Faces& F = f_[d];
+    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
+        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
+          const std::size_t n = g.idx(i, j, k);
+          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
+          double p[3];
+          for (int m = 0; m < 3; ++m) p[m] = (m == d) ? phi_[e] - phi_[n] : 0.5 * (dphi_d_[m][n] + dphi_d_[m][e]);
+          uf[d][n] = F.a0[n] * p[0] + F.a1[n] * p[1] + F.a2[n] * p[2] - F.w[n];
+          rf[d][n] = 0.5 * (rho_[n] + rho_[e]);
+        }
+    // artificial density (biased in xi always, in zeta optionally)
+    const bool bias = d == 0 || (d == 2 && opt_.bias_span);
+    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
+        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
+          const std::size_t n = g.idx(i, j, k);
+          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
+          double r = rf[d][n];
+          if (bias) {
+            const int c[3] = {i, j, k};
+            const int lim[3] = {g.ni - 1, g.nj - 1, g.nk - 1};
+            if (uf[d][n] > 0 && nu_[n] > 0 && c[d] > 0) {
+              const std::size_t w = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
+              r = (1 - nu_[n]) * r + nu_[n] * rf[d][w];
+            } else if (uf[d][n] < 0 && nu_[e] > 0 && c[d] + 1 < lim[d]) {
+              r = (1 - nu_[e]) * r + nu_[e] * rf[d][e];
+            }
+          }
+          rt_[d][n] = r;
+          flux[d][n] = r * uf[d][n];
+        }
+  }
+  const bool bdf2 = !steady && opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+  const double dt = opt_.dt;
+  std::vector<double> lsum(static_cast<std::size_t>(g.nk) * g.nj, 0.0), lmax(lsum.size(), 0.0);
+  std::vector<int> lsup(lsum.size(), 0);
+  int count = 0;
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = 0; j < g.nj; ++j) {
+      double s = 0, mx = 0;
+      int sup = 0;
+      for (int i = 0; i < g.ni; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        if (!solved(i, j, k)) { res_[n] = 0; continue; }
+        const bool wall = j == 0 && g.jmin[g.sidx(i, k)] == JminType::Wall;
+        double r = rho_[n] * div_frame_[n];
+        for (int d = 0; d < dims_; ++d) {
+          const std::size_t m = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
+          r += (d == 1 && wall) ? 2.0 * flux[d][n] : flux[d][n] - flux[d][m];
+        }
+        if (!steady) {
+          const double mass = rho_[n] * vol_[n];
+          r += bdf2 ? (3.0 * mass - 4.0 * mass_n_[n] + mass_nm1_[n]) / (2.0 * dt) : (mass - mass_n_[n]) / dt;
+        }
+        res_[n] = r;
+        const double rs = r / vol_geo_[n];
+        s += rs * rs;
+        mx = std::max(mx, std::abs(rs));
+        if (nu_[n] > 0) ++sup;
+        ++count;
+      }
+      lsum[static_cast<std::size_t>(k) * g.nj + j] = s;
+      lmax[static_cast<std::size_t>(k) * g.nj + j] = mx;
+      lsup[static_cast<std::size_t>(k) * g.nj + j] = sup;
+    }
+  double s = 0, mx = 0;
+  int sup = 0;
+  for (std::size_t l = 0; l < lsum.size(); ++l) { s += lsum[l]; mx = std::max(mx, lmax[l]); sup += lsup[l]; }
+  rec.residual_l2 = std::sqrt(s / std::max(count, 1));
+  rec.residual_max = mx;
+  rec.supersonic_points = sup;
+  last_res_ = rec.residual_l2;
+  return rec.residual_l2;
+}
+
+void PotentialSolver::factor_and_solve(double dtau) {
+  const Grid& g = g_;
+  const double dt2 = dtau * dtau;
+  // right-hand side
+  for (std::size_t n = 0; n < g.size(); ++n) rhs_[n] = 0.0;
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = 0; j < g.nj; ++j)
+      for (int i = 0; i < g.ni; ++i)
+        if (solved(i, j, k)) {
+          const std::size_t n = g.idx(i, j, k);
+          rhs_[n] = dt2 * a2_[n] / (rho_[n] * vol_[n]) * res_[n];
+        }
+  for (int d = 0; d < dims_; ++d) {
+    const int len = d == 0 ? g.ni : d == 1 ? g.nj : g.nk;
+    const int nl1 = d == 0 ? g.nj : g.ni;           // first line index range
+    const int nl2 = d == 2 ? g.nj : g.nk;           // second
+    const std::vector<double>& add = d == 0 ? f_[0].a0 : d == 1 ? f_[1].a1 : f_[2].a2;
+#pragma omp parallel
+    {
+      std::vector<double> A(len), B(len), C(len), R(len);
+#pragma omp for collapse(2) schedule(static)
+      for (int l2 = 0; l2 < nl2; ++l2)
+        for (int l1 = 0; l1 < nl1; ++l1) {
+          for (int m = 0; m < len; ++m) {
+            int i, j, k;
+            if (d == 0) { i = m; j = l1; k = l2; }
+            else if (d == 1) { i = l1; j = m; k = l2; }
+            else { i = l1; j = l2; k = m; }
+            const std::size_t n = g.idx(i, j, k);
+            R[m] = rhs_[n];
+            if (!solved(i, j, k)) { A[m] = 0; B[m] = 1; C[m] = 0; continue; }
+            const std::size_t w = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
+            const double sc = dt2 * a2_[n] / (rho_[n] * vol_[n]);
+            double cm = sc * rt_[d][w] * add[w], cp = sc * rt_[d][n] * add[n];
+            bool lag_lower = false;
+            if (d == 1 && j == 0) {
+              const JminType t = g.jmin[g.sidx(i, k)];
+              if (t == JminType::Wall) { cp *= 2.0; cm = 0.0; }
+              else lag_lower = true;  // cut: neighbour across the cut lagged
+            }
+            const double U = dtau * uc_[d][n];
+            double a = -cm, b = 1.0 + cm + cp, c = -cp;
+            if (U > 0) { a -= U; b += U; } else { c += U; b -= U; }
+            if (lag_lower) a = 0.0;
+            A[m] = a; B[m] = b; C[m] = c;
+          }
+          thomas(A, B, C, R, len);
+          for (int m = 0; m < len; ++m) {
+            const std::size_t n = d == 0 ? g.idx(m, l1, l2) : d == 1 ? g.idx(l1, m, l2) : g.idx(l1, l2, m);
+            rhs_[n] = R[m];
+          }
+        }
+    }
+  }
+  for (std::size_t n = 0; n < g.size(); ++n) dphi_[n] = rhs_[n];
+}
+
+SolveStatus PotentialSolver::check_and_restore(const std::vector<double>& backup, double res0, double res) {
+  bool finite = std::isfinite(res);
+  if (finite)
+    for (double v : phi_)
+      if (!std::isfinite(v)) { finite = false; break; }
+  if (!finite || res > opt_.divergence_limit * std::max(res0, 1e-300)) {
+    phi_ = backup;
+    update_ghost_phi();
+    return finite ? SolveStatus::Diverged : SolveStatus::NonFinite;
+  }
+  return SolveStatus::Ok;
+}
+
+SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, std::vector<IterationRecord>* history) {
+  const std::vector<double> backup = phi_;
+  double res0 = -1;
+  IterationRecord rec;
+  for (int it = 0; it < max_iterations; ++it) {
+    rec = IterationRecord{};
+    rec.step = nstep_;
+    rec.iteration = it;
+    const double r = evaluate_residual(true, rec);
+    if (res0 < 0) res0 = std::max(r, 1e-300);
+    const SolveStatus st = check_and_restore(backup, res0, r);
+    if (st != SolveStatus::Ok) return st;
+    if (r <= tolerance * res0 || r < 1e-14) {
+      if (history) history->push_back(rec);
+      return SolveStatus::Ok;
+    }
+    const int m = it % opt_.steady_cycle;
+    const double dtau = opt_.steady_cycle == 1
+                            ? opt_.steady_dt_max
+                            : opt_.steady_dt_min * std::pow(opt_.steady_dt_max / opt_.steady_dt_min,
+                                                            static_cast<double>(m) / (opt_.steady_cycle - 1));
+    factor_and_solve(dtau);
+    double dmax = 0;
+    for (int k = 0; k < g_.nk; ++k)
+      for (int j = 0; j < g_.nj; ++j)
+        for (int i = 0; i < g_.ni; ++i)
+          if (solved(i, j, k)) {
+            const std::size_t n = g_.idx(i, j, k);
+            phi_[n] += dphi_[n];
+            dmax = std::max(dmax, std::abs(dphi_[n]));
+          }
+    rec.dphi_max = dmax;
+    if (history) history->push_back(rec);
+    apply_boundary_conditions(true);
+    update_circulation(true);
+    enforce_cut_jumps();
+    update_ghost_phi();
+  }
+  rec = IterationRecord{};
+  const double r = evaluate_residual(true, rec);
+  const SolveStatus st = check_and_restore(backup, res0, r);
+  if (st != SolveStatus::Ok) return st;
+  mass_cur_.assign(g_.size(), 0.0);
+  for (std::size_t n = 0; n < g_.size(); ++n) mass_cur_[n] = rho_[n] * vol_[n];
+  mass_n_ = mass_nm1_ = mass_cur_;
+  phi_n_ = phi_nm1_ = phi_;
+  gamma_n_ = gamma_nm1_ = gamma_;
+  return r <= tolerance * res0 ? SolveStatus::Ok : SolveStatus::NotConverged;
+}
+
+SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
+  const bool bdf2 = opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+  const double dt = opt_.dt;
+  dtau_eff_ = bdf2 ? dt / 1.5 : dt;
+  vol_nm1_ = vol_n_;
+  vol_n_ = vol_;
+  phi_nm1_ = phi_n_;
+  phi_n_ = phi_;
+  mass_nm1_ = mass_n_;
+  mass_n_ = mass_cur_;
+  gamma_nm1_ = gamma_n_;
+  gamma_n_ = gamma_;
+  if (!grid_moving_) {
+    // static grid: no grid velocity from a previous move
+    bool any = false;
+    for (const Vec3& v : g_.xdot) if (v.x != 0 || v.y != 0 || v.z != 0) { any = true; break; }
+    if (any) {
+      std::fill(g_.xdot.begin(), g_.xdot.end(), Vec3{});
+      compute_frame_terms();
+    }
+  }
+  for (std::size_t n = 0; n < g_.size(); ++n)
+    vol_[n] = bdf2 ? (4.0 * vol_n_[n] - vol_nm1_[n] + 2.0 * dt * div_grid_[n]) / 3.0 : vol_n_[n] + dt * div_grid_[n];
+  grid_moving_ = false;
+  const std::vector<double> backup = phi_;
+  double res0 = -1;
+  SolveStatus status = SolveStatus::Ok;
+  for (int p = 0; p < opt_.newton_iterations; ++p) {
+    IterationRecord rec;
+    rec.step = nstep_ + 1;
+    rec.iteration = p;
+    const double r = evaluate_residual(false, rec);
+    if (res0 < 0) res0 = std::max(r, 1e-300);
+    const SolveStatus st = check_and_restore(backup, res0, r);
+    if (st != SolveStatus::Ok) { status = st; break; }
+    if (p > 0 && r <= opt_.newton_drop * res0) { if (history) history->push_back(rec); break; }
+    factor_and_solve(dtau_eff_);
+    double dmax = 0;
+    for (int k = 0; k < g_.nk; ++k)
+      for (int j = 0; j < g_.nj; ++j)
+        for (int i = 0; i < g_.ni; ++i)
+          if (solved(i, j, k)) {
+            const std::size_t n = g_.idx(i, j, k);
+            phi_[n] += dphi_[n];
+            dmax = std::max(dmax, std::abs(dphi_[n]));
+          }
+    rec.dphi_max = dmax;
+    if (history) history->push_back(rec);
+    apply_boundary_conditions(false);
+    update_circulation(false);
+    enforce_cut_jumps();
+    update_ghost_phi();
+  }
+  if (status == SolveStatus::Ok) {
+    IterationRecord rec;
+    const double r = evaluate_residual(false, rec);
+    status = check_and_restore(backup, res0, r);
+  }
+  if (status != SolveStatus::Ok) {
+    // roll the time levels back so the caller can retry with a smaller step
+    phi_ = phi_n_;
+    phi_n_ = phi_nm1_;
+    mass_cur_ = mass_n_;
+    mass_n_ = mass_nm1_;
+    vol_ = vol_n_;
+    vol_n_ = vol_nm1_;
+    gamma_ = gamma_n_;
+    gamma_n_ = gamma_nm1_;
+    update_ghost_phi();
+    return status;
+  }
+  for (std::size_t n = 0; n < g_.size(); ++n) mass_cur_[n] = rho_[n] * vol_[n];
+  have_nm1_ = true;
+  time_ += dt;
+  ++nstep_;
+  return SolveStatus::Ok;
+}
+
+}  // namespace rotor::flow
