@@ -79,6 +79,17 @@ EigenPairs run_spectra(const SpMat& k, const SpMat& m, int nev, double sigma) {
 
 Eigen::MatrixXd dense(const SpMat& a) { return Eigen::MatrixXd(a); }
 
+// Symmetric diagonal scaling D = diag(M)^-1/2. Translations and slopes of a beam carry stiffness and mass
+// of very different magnitude (EI/h^3 vs EI/h, m h vs m h^3), but their ratios are alike, so D K D and
+// D M D are far better conditioned; eigenvalues are unchanged and x = D y.
+Eigen::VectorXd mass_scaling(const SpMat& m) {
+  Eigen::VectorXd d = m.diagonal();
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = d[i] > 0.0 ? 1.0 / std::sqrt(d[i]) : 1.0;
+  return d;
+}
+
+SpMat scaled(const SpMat& a, const Eigen::VectorXd& d) { return d.asDiagonal() * a * d.asDiagonal(); }
+
 void check_sizes(const SpMat& k, const SpMat& m, int nev, const char* who) {
   if (k.rows() != k.cols() || m.rows() != m.cols() || k.rows() != m.rows()) {
     throw std::invalid_argument(std::string(who) + ": K and M must be square and of equal size");
@@ -91,26 +102,33 @@ void check_sizes(const SpMat& k, const SpMat& m, int nev, const char* who) {
 EigenPairs solve_dense(const SpMat& k, const SpMat& m, int nev) {
   check_sizes(k, m, nev, "solve_dense");
   EigenPairs out;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(dense(k), dense(m),
+  const Eigen::VectorXd d = mass_scaling(m);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(dense(scaled(k, d)), dense(scaled(m, d)),
                                                                Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
   if (es.info() != Eigen::Success) {
     out.status = Status::kSingular;
     return out;
   }
   out.values = es.eigenvalues().head(nev);
-  out.vectors = es.eigenvectors().leftCols(nev);
+  out.vectors = d.asDiagonal() * es.eigenvectors().leftCols(nev);
   return out;
 }
 
 EigenPairs solve_shift_invert(const SpMat& k, const SpMat& m, int nev, double sigma, ShiftInvertBackend backend) {
   check_sizes(k, m, nev, "solve_shift_invert");
+  const Eigen::VectorXd d = mass_scaling(m);
+  const SpMat ks = scaled(k, d), ms = scaled(m, d);
+  EigenPairs out{Status::kSingular, {}, {}};
   switch (backend) {
     case ShiftInvertBackend::kCholmodLDLT:
-      return run_spectra<Eigen::CholmodSimplicialLDLT<SpMat, Eigen::Lower>>(k, m, nev, sigma);
+      out = run_spectra<Eigen::CholmodSimplicialLDLT<SpMat, Eigen::Lower>>(ks, ms, nev, sigma);
+      break;
     case ShiftInvertBackend::kSimplicialLDLT:
-      return run_spectra<Eigen::SimplicialLDLT<SpMat, Eigen::Lower>>(k, m, nev, sigma);
+      out = run_spectra<Eigen::SimplicialLDLT<SpMat, Eigen::Lower>>(ks, ms, nev, sigma);
+      break;
   }
-  return {Status::kSingular, {}, {}};
+  if (out.status == Status::kSuccess) out.vectors = d.asDiagonal() * out.vectors;
+  return out;
 }
 
 GyroscopicPairs solve_gyroscopic_dense(const SpMat& k, const SpMat& m, const SpMat& g, int nev, double sigma) {

@@ -251,9 +251,10 @@ Vector12 element_internal_force(const ElementGeometry& g, const ElementSections&
   for (int i = 0; i < rule.n; ++i) {
     const PointState ps = point_state(g, s, rule, i);
     add_elastic(ps, k_l);
-    // Only the trapeze part of KG: the tension's effect on bending comes from the element rotation.
-    const auto& r = ps.rows;
-    k_l.noalias() += ps.dx * s.tension[i] * ps.p.ka * ps.p.ka * r.dphi.transpose() * r.dphi;
+    // The local deformation has no transverse nodal displacement (the frame follows the chord), so KG acts
+    // only on the nodal rotations relative to the chord: the Hermite "bow" part of the tension effect. The
+    // chord-rotation (string) part comes from the axial force turning with the frame; no double count.
+    add_geometric(ps, s.tension[i], k_l);
   }
   return element_rotation(g.frame).transpose() * (k_l * g.local_deformation);
 }

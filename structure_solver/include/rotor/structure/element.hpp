@@ -88,7 +88,7 @@ ElementMatrices element_matrices(const ElementGeometry& g, const ElementSections
 Vector12 element_centrifugal_load(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule,
                                   double omega, const PhysicsOptions& physics);
 
-// Corotational internal force: G^T (KE + trapeze) d_local, hub axes.
+// Corotational internal force: G^T (KE + KG) d_local, hub axes.
 Vector12 element_internal_force(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule);
 
 // 12x12 transformation G (local = G * global).
