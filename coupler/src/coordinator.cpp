@@ -163,6 +163,13 @@ T Coordinator::await_data(const std::string& name, std::int64_t n, int k) {
 }
 
 void Coordinator::connect() {
+  // Participants watch this status writer's liveliness to notice a coordinator that dies.
+  ParticipantStatus me;
+  me.run_id = transport_.run_id();
+  me.name = kCoordinatorName;
+  me.role = kCoordinatorName;
+  me.state = State::kReady;
+  transport_.publish(me);
   RunSetup setup;
   setup.run_id = transport_.run_id();
   setup.case_name = s_.case_name;
@@ -189,9 +196,10 @@ void Coordinator::connect() {
   }
   const bool matched = wait_until([&] {
     return transport_.matched_readers(Topic::kCommand) >= 2 && transport_.matched_readers(Topic::kLoads) >= 1 &&
-           transport_.matched_readers(Topic::kMotion) >= 1;
+           transport_.matched_readers(Topic::kMotion) >= 1 && transport_.matched_readers(Topic::kStatus) >= 2;
   }, s_.timeout);
   if (!matched) fail(s_.flow_name, -1, 0, "ready, but its command or data readers never matched");
+  transport_.publish(me);  // again, now that every participant's status reader has matched
 }
 
 BladeMotion Coordinator::await_initial_motion() {

@@ -41,6 +41,8 @@ void MemoryBus::detach(MemoryTransport* t) {
   std::lock_guard lock(mutex_);
   endpoints_.erase(t);
   status_names_.erase(t);
+  for (auto& [run, pub] : setup_publisher_)
+    if (pub == t) pub = nullptr;
 }
 
 void MemoryBus::kill(const std::string& run_id, const std::string& participant_name) {
@@ -60,7 +62,10 @@ void MemoryBus::deliver(MemoryTransport* from, Topic topic, AnyMessage m) {
   if (auto* s = std::get_if<ParticipantStatus>(&m)) status_names_[from] = s->name;
   auto name = status_names_.find(from);
   if (name != status_names_.end() && dead_.count({run, name->second})) return;
-  if (topic == Topic::kSetup) retained_setup_[run] = std::get<RunSetup>(m);
+  if (topic == Topic::kSetup) {
+    retained_setup_[run] = std::get<RunSetup>(m);
+    setup_publisher_[run] = from;
+  }
   for (auto& [ptr, e] : endpoints_)
     if (ptr != from && e.run_id == run && e.subs.reads(topic)) e.queue[static_cast<int>(topic)].push_back(m);
   arrived_.notify_all();
@@ -81,6 +86,14 @@ int MemoryBus::count_readers(const MemoryTransport* from, Topic topic) const {
   for (const auto& [ptr, e] : endpoints_)
     if (ptr != from && e.run_id == from->run_id() && e.subs.reads(topic)) ++n;
   return n;
+}
+
+bool MemoryBus::setup_publisher_reads(const std::string& run_id, Topic topic) const {
+  std::lock_guard lock(mutex_);
+  auto pub = setup_publisher_.find(run_id);
+  if (pub == setup_publisher_.end()) return false;
+  auto e = endpoints_.find(pub->second);
+  return e != endpoints_.end() && e->second.subs.reads(topic);
 }
 
 std::vector<std::string> MemoryBus::take_lost(MemoryTransport* t) {
@@ -118,6 +131,7 @@ bool MemoryTransport::take(ParticipantStatus& m, Duration t) { return take_as(To
 bool MemoryTransport::take(CouplingDiagnostics& m, Duration t) { return take_as(Topic::kDiagnostics, m, t); }
 
 int MemoryTransport::matched_readers(Topic t) const { return bus_->count_readers(this, t); }
+bool MemoryTransport::coordinator_reads(Topic t) const { return bus_->setup_publisher_reads(run_id_, t); }
 std::vector<std::string> MemoryTransport::lost_peers() { return bus_->take_lost(this); }
 
 }  // namespace rotor::coupling

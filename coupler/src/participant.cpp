@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotor::coupling {
@@ -23,6 +24,7 @@ const char* phase_name(int p) {
 Subscriptions participant_subscriptions(const std::string& role) {
   Subscriptions s;
   s.setup = s.command = true;
+  s.status = true;  // to notice a coordinator that dies (its status writer's liveliness)
   s.loads = role == "structure";
   s.motion = role == "flow";
   return s;
@@ -83,7 +85,7 @@ void Participant::ready(Duration timeout) {
   expect(Phase::kJoined, "ready");
   const Topic out = info_.role == "flow" ? Topic::kLoads : Topic::kMotion;
   const bool connected = wait_until([&] {
-    return transport_.matched_readers(Topic::kStatus) > 0 && transport_.matched_readers(out) > 0;
+    return transport_.coordinator_reads(Topic::kStatus) && transport_.coordinator_reads(out);
   }, timeout);
   if (!connected)
     throw CouplingTimeout("participant '" + info_.name + "': the coordinator's readers never matched");
@@ -91,13 +93,32 @@ void Participant::ready(Duration timeout) {
   phase_ = Phase::kReady;
 }
 
+void Participant::watch_coordinator() {
+  ParticipantStatus st;
+  while (transport_.take(st, Duration(0))) {
+  }  // statuses of others are not ours to act on; draining keeps the reader empty
+  for (const auto& lost : transport_.lost_peers())
+    if (lost == kCoordinatorName)
+      throw CouplingTimeout("participant '" + info_.name + "': the coordinator was lost (process died or froze)");
+}
+
+template <class T>
+bool Participant::take_watching(T& m, std::chrono::steady_clock::time_point deadline) {
+  constexpr Duration kSlice(100);
+  for (;;) {
+    const auto left = std::chrono::duration_cast<Duration>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    if (transport_.take(m, std::min(left, kSlice))) return true;
+    watch_coordinator();
+  }
+}
+
 std::optional<StepCommand> Participant::next_command(Duration timeout) {
   if (phase_ != Phase::kReady && phase_ != Phase::kAnswered) expect(Phase::kAnswered, "next_command");
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   StepCommand c;
   for (;;) {
-    const auto left = std::chrono::duration_cast<Duration>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0 || !transport_.take(c, left))
+    if (!take_watching(c, deadline))
       throw CouplingTimeout("participant '" + info_.name + "': no command from the coordinator within " +
                             std::to_string(timeout.count()) + " ms");
     if (c.target == info_.name || c.target == kAllTargets) break;
@@ -120,8 +141,7 @@ T Participant::read_input(Duration timeout, const char* what) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   T in;
   for (;;) {
-    const auto left = std::chrono::duration_cast<Duration>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0 || !transport_.take(in, left))
+    if (!take_watching(in, deadline))
       throw CouplingTimeout("participant '" + info_.name + "': no input for step " +
                             std::to_string(command_.step) + " iteration " + std::to_string(command_.iteration));
     // Stale samples (an earlier iteration of a step that was already answered) are skipped.
@@ -162,7 +182,7 @@ void Participant::write(BladeMotion out) {
   out.origin = info_.name;
   out.step = initial ? 0 : command_.step;
   out.iteration = initial ? -1 : command_.iteration;
-  if (initial && !wait_until([&] { return transport_.matched_readers(Topic::kMotion) > 0; }, Duration(10000)))
+  if (initial && !wait_until([&] { return transport_.coordinator_reads(Topic::kMotion); }, Duration(10000)))
     throw CouplingTimeout("participant '" + info_.name + "': the coordinator's motion reader never matched");
   transport_.publish(out);
   wrote_ = !initial;

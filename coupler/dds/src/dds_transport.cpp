@@ -4,6 +4,8 @@
 #include <dds/dds.h>
 
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -279,6 +281,7 @@ struct DdsTransport::Impl {
   std::mutex mutex;  // guards the liveliness bookkeeping (filled on Cyclone's listener thread)
   std::vector<dds_instance_handle_t> lost_handles;
   std::map<dds_instance_handle_t, std::string> status_writers;  // publication handle -> participant name
+  std::optional<dds_guid_t> setup_publisher;  // DDS participant of the coordinator whose set-up we took
 
   static void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
     if (st.not_alive_count_change <= 0) return;
@@ -342,6 +345,13 @@ struct DdsTransport::Impl {
 
   template <class T>
   void note_sample(const T&, dds_instance_handle_t) {}
+  void note_sample(const RunSetup&, dds_instance_handle_t h) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader[static_cast<int>(Topic::kSetup)], h);
+    if (!ep) return;
+    std::lock_guard lock(mutex);
+    setup_publisher = ep->participant_key;
+    dds_builtintopic_free_endpoint(ep);
+  }
   void note_sample(const ParticipantStatus& s, dds_instance_handle_t h) {
     std::lock_guard lock(mutex);
     status_writers[h] = s.name;
@@ -423,6 +433,26 @@ int DdsTransport::matched_readers(Topic t) const {
   dds_publication_matched_status_t st;
   if (dds_get_publication_matched_status(impl_->writer[static_cast<int>(t)], &st) < 0) return 0;
   return static_cast<int>(st.current_count);
+}
+
+bool DdsTransport::coordinator_reads(Topic t) const {
+  std::optional<dds_guid_t> coordinator;
+  {
+    std::lock_guard lock(impl_->mutex);
+    coordinator = impl_->setup_publisher;
+  }
+  if (!coordinator) return false;
+  const dds_entity_t writer = impl_->writer[static_cast<int>(t)];
+  dds_instance_handle_t handles[64];
+  const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 64);
+  for (dds_return_t i = 0; i < n && i < 64; ++i) {
+    dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i]);
+    if (!ep) continue;
+    const bool same = std::memcmp(&ep->participant_key, &*coordinator, sizeof(dds_guid_t)) == 0;
+    dds_builtintopic_free_endpoint(ep);
+    if (same) return true;
+  }
+  return false;
 }
 
 std::vector<std::string> DdsTransport::lost_peers() {

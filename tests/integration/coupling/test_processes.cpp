@@ -181,3 +181,29 @@ TEST(Processes, ReferenceCasesValidateInEveryProgram) {
       EXPECT_EQ(p.exit_code(), 0) << prog << " " << name << "\n" << p.stderr_text();
     }
 }
+
+TEST(Processes, ParticipantsStartedByHandLeaveWhenTheCoordinatorIsKilled) {
+  const auto dir = temp_dir("coordinator-kill");
+  auto c = load(kCases + "mock_flow.pbtxt");
+  c.mutable_coupling()->set_revolutions(1000);
+  c.mutable_coupling()->set_periodicity_tolerance(0);
+  c.mutable_mock_flow()->set_solve_delay(0.002);
+  const auto case_file = write_case(dir, c);
+  const std::string run_id = "by-hand-" + std::to_string(getpid());
+  auto flow = start({bin("rotor-mock-flow"), "--run-id", run_id, "--out", dir.string()}, (dir / "flow.log").string());
+  auto structure = start({bin("rotor-test-structure"), "--run-id", run_id, "--out", dir.string()},
+                         (dir / "structure.log").string());
+  auto coord = start({bin("rotor-coordinator"), case_file.string(), "--run-id", run_id, "--out", dir.string()},
+                     (dir / "coordinator.log").string());
+  ASSERT_GT(participant_pid(dir / "coordinator.log", "structure", std::chrono::seconds(20)), 0) << coord.stderr_text();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(coord.pid, SIGKILL);
+  coord.wait(std::chrono::seconds(5));
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(flow.wait(std::chrono::seconds(10))) << "the flow node kept waiting for a dead coordinator";
+  ASSERT_TRUE(structure.wait(std::chrono::seconds(10)));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+  EXPECT_NE(flow.exit_code(), 0);
+  EXPECT_NE(flow.stderr_text().find("coordinator was lost"), std::string::npos) << flow.stderr_text();
+  EXPECT_NE(structure.stderr_text().find("coordinator was lost"), std::string::npos) << structure.stderr_text();
+}

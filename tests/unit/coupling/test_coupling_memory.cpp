@@ -221,3 +221,43 @@ TEST(Nodes, RestoreReturnsTheStructureToItsCheckpoint) {
   hub.publish(stop);
   node.join();
 }
+
+TEST(CouplingMemory, ParticipantsNoticeALostCoordinator) {
+  auto bus = std::make_shared<MemoryBus>();
+  auto make = [bus](Subscriptions s) { return std::make_unique<MemoryTransport>(bus, "run-lost-coord", s); };
+  auto p = linear_problem(-0.4, 1000000);
+  p.flow.solve_delay_s = 0.001;
+  auto flow_t = make(participant_subscriptions("flow"));
+  auto coord_t = make(coordinator_subscriptions());
+  auto struct_t = make(participant_subscriptions("structure"));
+  std::string flow_error;
+  std::thread flow([&] {
+    try {
+      Participant part(*flow_t, {"flow", "flow"});
+      part.join(Duration(5000));
+      run_mock_flow_node(part, p.flow, Duration(60000));
+    } catch (const CouplingTimeout& e) {
+      flow_error = e.what();
+    }
+  });
+  std::thread structure([&] {
+    try {
+      Participant part(*struct_t, {"structure", "structure"});
+      part.join(Duration(5000));
+      run_linear_structure_node(part, LinearTestStructure(p.structure), Duration(60000));
+    } catch (const CouplingTimeout&) {
+    }
+  });
+  std::atomic<bool> stop{false};
+  std::thread coordinator([&] { Coordinator(*coord_t, p.coupling).run(&stop); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const auto t0 = std::chrono::steady_clock::now();
+  bus->kill("run-lost-coord", kCoordinatorName);  // its later samples vanish, as if the process died
+  flow.join();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(flow_error.find("coordinator was lost"), std::string::npos) << flow_error;
+  EXPECT_LT(waited, 1.0) << "a participant must not wait out its command timeout";
+  stop = true;
+  coordinator.join();
+  structure.join();
+}

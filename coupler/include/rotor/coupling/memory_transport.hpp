@@ -41,12 +41,14 @@ class MemoryBus {
   void deliver(MemoryTransport* from, Topic topic, AnyMessage m);
   bool wait_take(MemoryTransport* to, Topic topic, AnyMessage& out, Duration timeout);
   int count_readers(const MemoryTransport* from, Topic topic) const;
+  bool setup_publisher_reads(const std::string& run_id, Topic topic) const;
   std::vector<std::string> take_lost(MemoryTransport* t);
 
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   std::map<const MemoryTransport*, Endpoint> endpoints_;
   std::map<std::string, RunSetup> retained_setup_;  // transient-local: last setup per run
+  std::map<std::string, const MemoryTransport*> setup_publisher_;
   std::set<std::pair<std::string, std::string>> dead_;
   std::map<const MemoryTransport*, std::string> status_names_;
 };
@@ -72,6 +74,7 @@ class MemoryTransport final : public Transport {
   bool take(ParticipantStatus& m, Duration timeout) override;
   bool take(CouplingDiagnostics& m, Duration timeout) override;
   int matched_readers(Topic t) const override;
+  bool coordinator_reads(Topic t) const override;
   std::vector<std::string> lost_peers() override;
 
  private:

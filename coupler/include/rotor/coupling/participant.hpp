@@ -19,7 +19,7 @@
 //   }
 //   p.leave();
 // Misuse (e.g. read before a command, write twice) throws std::logic_error naming the rule broken.
-// A timeout throws CouplingTimeout: the coordinator has gone or hangs.
+// A timeout, or the loss of the coordinator (its liveliness lapsed), throws CouplingTimeout.
 #pragma once
 
 #include <optional>
@@ -72,6 +72,10 @@ class Participant {
   void send_status(State s, double residual, const std::string& message);
   template <class T>
   T read_input(Duration timeout, const char* what);
+  /// Throws CouplingTimeout once the coordinator's liveliness lapsed.
+  void watch_coordinator();
+  template <class T>
+  bool take_watching(T& m, std::chrono::steady_clock::time_point deadline);
 
   Transport& transport_;
   ParticipantInfo info_;

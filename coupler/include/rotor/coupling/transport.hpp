@@ -52,6 +52,11 @@ class Transport {
   /// Readers of other endpoints currently matched with this endpoint's writer of `t`.
   virtual int matched_readers(Topic t) const = 0;
 
+  /// True once this endpoint's writer of `t` is matched with a reader of the endpoint that published the
+  /// run set-up taken here (the coordinator). Until then a sample written on `t` may not reach it.
+  /// @pre a RunSetup was taken.
+  virtual bool coordinator_reads(Topic t) const = 0;
+
   /// Participants whose liveliness lapsed since the last call (each reported once).
   virtual std::vector<std::string> lost_peers() = 0;
 };

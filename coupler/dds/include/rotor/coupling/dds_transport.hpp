@@ -42,6 +42,7 @@ class DdsTransport final : public Transport {
   bool take(ParticipantStatus& m, Duration timeout) override;
   bool take(CouplingDiagnostics& m, Duration timeout) override;
   int matched_readers(Topic t) const override;
+  bool coordinator_reads(Topic t) const override;
   std::vector<std::string> lost_peers() override;
 
   struct Impl;
