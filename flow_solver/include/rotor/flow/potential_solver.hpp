@@ -143,7 +143,6 @@ class PotentialSolver {
   std::vector<double> gamma_, gamma_n_, gamma_nm1_;
   std::vector<double> mass_cur_;
   std::vector<Vec3> grad_;  // node gradient of Phi (last density evaluation)
-  std::vector<double> fixed_values_;
   bool have_nm1_ = false;
   bool grid_moving_ = false;
 };
