@@ -29,6 +29,7 @@ Args parse_args(int argc, char** argv, const std::vector<std::string>& valued, c
 std::string new_run_id();
 
 coupling::CouplingSettings coupling_settings(const config::Case& c);
+/// Without a mock_flow section: no analytic loads, 17 default stations.
 coupling::MockFlowSettings mock_flow_settings(const config::Case& c);
 coupling::LinearStructureSettings linear_structure_settings(const config::Case& c);
 
