@@ -17,6 +17,4 @@ target_compile_features(rotor_structure PUBLIC cxx_std_20)
 target_link_libraries(rotor_structure PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra SuiteSparse::CHOLMOD)
 
 # Drivers (case file, coupler participant) build on the library; they are optional for library users.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/driver/CMakeLists.txt)
-  add_subdirectory(driver)
-endif()
+add_subdirectory(driver)
