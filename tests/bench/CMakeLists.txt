@@ -1,11 +1,2 @@
 # Google Benchmark programs (bench_*), run by scripts/bench; never part of ctest.
-file(GLOB parts LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
-foreach(p ${parts})
-  get_filename_component(component ${p} NAME)
-  if((component STREQUAL "structure" AND NOT ROTOR_WITH_STRUCTURE) OR (component STREQUAL "flow" AND NOT ROTOR_WITH_FLOW))
-    continue()
-  endif()
-  if(IS_DIRECTORY ${p} AND EXISTS ${p}/CMakeLists.txt)
-    add_subdirectory(${p})
-  endif()
-endforeach()
+rotor_add_component_dirs(${CMAKE_CURRENT_SOURCE_DIR})
