@@ -88,7 +88,8 @@ void BeamModel::build_dof_map() {
   full_index_.clear();
   for (int i = 0; i < num_dofs(); ++i) {
     const bool root = i < kDofsPerNode;
-    const bool free = !root || (i == kThetaY && def_.root.flap_hinge) || (i == kThetaZ && def_.root.lag_hinge);
+    const bool free =
+        !root || (i == kThetaY && def_.root.flap_hinge) || (i == kThetaZ && def_.root.lag_hinge);
     if (free) {
       free_index_[i] = static_cast<int>(full_index_.size());
       full_index_.push_back(i);
@@ -198,7 +199,8 @@ double BeamModel::tension(double span, const Eigen::VectorXd& q) const {
 }
 
 StructuralMatrices BeamModel::assemble(const Eigen::VectorXd& q) const {
-  if (q.size() != num_dofs()) throw std::invalid_argument("BeamModel::assemble: q must have num_dofs() entries");
+  if (q.size() != num_dofs())
+    throw std::invalid_argument("BeamModel::assemble: q must have num_dofs() entries");
   const auto geom = all_geometry(q);
   const auto sec = element_sections(geom);
   using Triplet = Eigen::Triplet<double>;
@@ -221,7 +223,8 @@ StructuralMatrices BeamModel::assemble(const Eigen::VectorXd& q) const {
       }
     }
   }
-  if (def_.root.flap_hinge) tk.emplace_back(free_index_[kThetaY], free_index_[kThetaY], def_.root.flap_spring);
+  if (def_.root.flap_hinge)
+    tk.emplace_back(free_index_[kThetaY], free_index_[kThetaY], def_.root.flap_spring);
   if (def_.root.lag_hinge) tk.emplace_back(free_index_[kThetaZ], free_index_[kThetaZ], def_.root.lag_spring);
   StructuralMatrices out;
   out.mass.resize(num_free_, num_free_);
@@ -234,7 +237,8 @@ StructuralMatrices BeamModel::assemble(const Eigen::VectorXd& q) const {
 }
 
 Eigen::VectorXd BeamModel::centrifugal_load(const Eigen::VectorXd& q) const {
-  if (q.size() != num_dofs()) throw std::invalid_argument("BeamModel::centrifugal_load: q size != num_dofs()");
+  if (q.size() != num_dofs())
+    throw std::invalid_argument("BeamModel::centrifugal_load: q size != num_dofs()");
   const auto geom = all_geometry(q);
   const auto sec = element_sections(geom);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(num_dofs());

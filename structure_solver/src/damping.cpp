@@ -7,7 +7,8 @@ namespace rotor::structure {
 
 RayleighCoefficients rayleigh_from_modal(double omega1, double zeta1, double omega2, double zeta2) {
   if (!(omega1 > 0.0) || !(omega2 > 0.0) || std::abs(omega1 - omega2) <= 1e-12 * (omega1 + omega2)) {
-    throw std::invalid_argument("rayleigh_from_modal: omega1 and omega2 must be positive and distinct [rad/s]");
+    throw std::invalid_argument(
+        "rayleigh_from_modal: omega1 and omega2 must be positive and distinct [rad/s]");
   }
   if (!(zeta1 >= 0.0) || !(zeta2 >= 0.0)) {
     throw std::invalid_argument("rayleigh_from_modal: damping ratios zeta1, zeta2 must be >= 0");
@@ -20,9 +21,12 @@ RayleighCoefficients rayleigh_from_modal(double omega1, double zeta1, double ome
   return c;
 }
 
-double rayleigh_ratio(const RayleighCoefficients& c, double omega) { return 0.5 * (c.a0 / omega + c.a1 * omega); }
+double rayleigh_ratio(const RayleighCoefficients& c, double omega) {
+  return 0.5 * (c.a0 / omega + c.a1 * omega);
+}
 
-Eigen::SparseMatrix<double> rayleigh_matrix(const RayleighCoefficients& c, const Eigen::SparseMatrix<double>& m,
+Eigen::SparseMatrix<double> rayleigh_matrix(const RayleighCoefficients& c,
+                                            const Eigen::SparseMatrix<double>& m,
                                             const Eigen::SparseMatrix<double>& k) {
   if (m.rows() != k.rows() || m.cols() != k.cols()) {
     throw std::invalid_argument("rayleigh_matrix: M and K must have the same size");

@@ -27,14 +27,14 @@ Matrix6 block_rotation(const Eigen::Matrix3d& r) {
 // Everything about one Gauss point that several integrals need.
 struct PointState {
   ShapeRows rows;
-  Matrix6x12 b;               // local point kinematics
+  Matrix6x12 b;  // local point kinematics
   SectionProperties p;
-  double eg = 0.0;            // c.g. ahead of the elastic axis [m]
-  double twist = 0.0;         // section twist relative to the element frame [rad]
-  Eigen::Vector3d c_hub;      // chord direction (toward the leading edge), hub axes
-  Eigen::Vector3d x_cg;       // c.g. position, hub axes [m]
+  double eg = 0.0;                   // c.g. ahead of the elastic axis [m]
+  double twist = 0.0;                // section twist relative to the element frame [rad]
+  Eigen::Vector3d c_hub;             // chord direction (toward the leading edge), hub axes
+  Eigen::Vector3d x_cg;              // c.g. position, hub axes [m]
   Eigen::Matrix<double, 3, 6> b_cg;  // hub c.g. displacement from hub [dX, dtheta] of the elastic axis
-  double dx = 0.0;            // quadrature weight times length [m]
+  double dx = 0.0;                   // quadrature weight times length [m]
 };
 
 PointState point_state(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule, int i) {
@@ -78,9 +78,9 @@ void add_elastic(const PointState& ps, Matrix12& k) {
 
 void add_geometric(const PointState& ps, double tension, Matrix12& k) {
   const auto& r = ps.rows;
-  k.noalias() += ps.dx * tension *
-                 (r.dv.transpose() * r.dv + r.dw.transpose() * r.dw +
-                  ps.p.ka * ps.p.ka * r.dphi.transpose() * r.dphi);
+  k.noalias() +=
+      ps.dx * tension *
+      (r.dv.transpose() * r.dv + r.dw.transpose() * r.dw + ps.p.ka * ps.p.ka * r.dphi.transpose() * r.dphi);
 }
 
 // Hessian of the centrifugal potential on the hub point vector [dX, dtheta] of the elastic axis.
@@ -160,8 +160,8 @@ GaussRule gauss_rule(int n) {
       {-0.7745966692414834, 0.0, 0.7745966692414834},
       {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526},
       {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640},
-      {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969, 0.2386191860831969,
-       0.6612093864662645, 0.9324695142031521}};
+      {-0.9324695142031521, -0.6612093864662645, -0.2386191860831969, 0.2386191860831969, 0.6612093864662645,
+       0.9324695142031521}};
   static const double w[7][6] = {
       {},
       {2.0},

@@ -31,7 +31,8 @@ void interpolate(const SectionalLoads& l, double s, Eigen::Vector3d& f, Eigen::V
 
 Eigen::VectorXd configuration(const BeamModel& model, const Eigen::VectorXd& q) {
   if (q.size() == 0) return Eigen::VectorXd::Zero(model.num_dofs());
-  if (q.size() != model.num_dofs()) throw std::invalid_argument("q_full must be empty or have num_dofs() entries");
+  if (q.size() != model.num_dofs())
+    throw std::invalid_argument("q_full must be empty or have num_dofs() entries");
   return q;
 }
 
@@ -43,7 +44,8 @@ void SectionalLoads::validate() const {
   require(moment.size() == radius.size(), "moment must have one entry per radius station");
   for (std::size_t i = 0; i < radius.size(); ++i) {
     require(std::isfinite(radius[i]), "radius " + std::to_string(i) + " is not finite");
-    require(i == 0 || radius[i] > radius[i - 1], "radius must increase strictly (station " + std::to_string(i) + ")");
+    require(i == 0 || radius[i] > radius[i - 1],
+            "radius must increase strictly (station " + std::to_string(i) + ")");
     require(force[i].allFinite() && moment[i].allFinite(), "non-finite load at station " + std::to_string(i));
   }
 }
@@ -73,7 +75,8 @@ Eigen::VectorXd consistent_nodal_loads(const BeamModel& model, const SectionalLo
         interpolate(loads, s, f, m);
         Eigen::Matrix<double, 6, 1> gen;
         gen << g.frame.transpose() * f, g.frame.transpose() * m;
-        f_local += rule.weight[i] * (hi - lo) * shape_rows((s - sa) / g.length, g.length).point().transpose() * gen;
+        f_local +=
+            rule.weight[i] * (hi - lo) * shape_rows((s - sa) / g.length, g.length).point().transpose() * gen;
       }
     }
     out.segment<12>(kDofsPerNode * k) += element_rotation(g.frame).transpose() * f_local;
@@ -98,7 +101,8 @@ NodeMotion sample_node_motion(const BeamModel& model, const Eigen::VectorXd& q, 
 
 std::vector<BladePoint> evaluate_blade(const BeamModel& model, const Eigen::VectorXd& q,
                                        const std::vector<double>& radii) {
-  if (q.size() != model.num_dofs()) throw std::invalid_argument("evaluate_blade: q must have num_dofs() entries");
+  if (q.size() != model.num_dofs())
+    throw std::invalid_argument("evaluate_blade: q must have num_dofs() entries");
   std::vector<BladePoint> out;
   out.reserve(radii.size());
   for (double r : radii) {

@@ -13,12 +13,16 @@ using SpMat = Eigen::SparseMatrix<double>;
 // Hub-frame DOF group of each full DOF, as a ModeKind index.
 int kind_of_dof(int full_dof) {
   switch (full_dof % kDofsPerNode) {
-    case kU: return static_cast<int>(ModeKind::kAxial);
+    case kU:
+      return static_cast<int>(ModeKind::kAxial);
     case kV:
-    case kThetaZ: return static_cast<int>(ModeKind::kLag);
+    case kThetaZ:
+      return static_cast<int>(ModeKind::kLag);
     case kW:
-    case kThetaY: return static_cast<int>(ModeKind::kFlap);
-    default: return static_cast<int>(ModeKind::kTorsion);
+    case kThetaY:
+      return static_cast<int>(ModeKind::kFlap);
+    default:
+      return static_cast<int>(ModeKind::kTorsion);
   }
 }
 
@@ -46,7 +50,8 @@ std::array<double, 4> energy_fractions(const BeamModel& model, const StructuralM
   auto normalise = [](std::array<double, 4>& e) {
     double sum = 0.0;
     for (double& v : e) sum += (v = std::max(v, 0.0));
-    if (sum > 0.0) for (double& v : e) v /= sum;
+    if (sum > 0.0)
+      for (double& v : e) v /= sum;
     return sum > 0.0;
   };
   const bool have_k = normalise(strain);
@@ -82,10 +87,14 @@ void classify(std::vector<Mode>& modes) {
 
 const char* to_string(ModeKind k) {
   switch (k) {
-    case ModeKind::kFlap: return "flap";
-    case ModeKind::kLag: return "lag";
-    case ModeKind::kTorsion: return "torsion";
-    case ModeKind::kAxial: return "axial";
+    case ModeKind::kFlap:
+      return "flap";
+    case ModeKind::kLag:
+      return "lag";
+    case ModeKind::kTorsion:
+      return "torsion";
+    case ModeKind::kAxial:
+      return "axial";
   }
   return "unknown";
 }
@@ -97,7 +106,8 @@ double ModalResult::frequency_hz(ModeKind kind, int index) const {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full, const ModalOptions& options) {
+ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full,
+                           const ModalOptions& options) {
   const int n = model.num_free_dofs();
   if (options.modes < 1 || options.modes >= n) {
     throw std::invalid_argument("ModalOptions: modes must be in 1.." + std::to_string(n - 1) +
@@ -108,10 +118,14 @@ ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full
   const double omega = model.rotor_speed();
   const double shift = std::isnan(options.shift) ? -(1.0 + omega * omega) : options.shift;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const bool use_dense = options.method == EigenMethod::kDense ||
+                         (options.method == EigenMethod::kAuto && n <= options.dense_limit);
   if (model.physics().coriolis && omega != 0.0) {
     out.gyroscopic = true;
-    const GyroscopicPairs gp = solve_gyroscopic_dense(mats.stiffness, mats.mass, mats.gyroscopic, options.modes,
-                                                      -std::sqrt(std::abs(shift)));
+    const double sigma = -std::sqrt(std::abs(shift));
+    const GyroscopicPairs gp =
+        use_dense ? solve_gyroscopic_dense(mats.stiffness, mats.mass, mats.gyroscopic, options.modes, sigma)
+                  : solve_gyroscopic_sparse(mats.stiffness, mats.mass, mats.gyroscopic, options.modes, sigma);
     out.status = gp.status;
     for (Eigen::Index j = 0; j < gp.omega.size(); ++j) {
       Mode mode;
@@ -121,11 +135,9 @@ ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full
       out.modes.push_back(std::move(mode));
     }
   } else {
-    const bool use_dense = options.method == EigenMethod::kDense ||
-                           (options.method == EigenMethod::kAuto && n <= options.dense_limit);
-    const EigenPairs ep = use_dense ? solve_dense(mats.stiffness, mats.mass, options.modes)
-                                    : solve_shift_invert(mats.stiffness, mats.mass, options.modes, shift,
-                                                         options.backend);
+    const EigenPairs ep =
+        use_dense ? solve_dense(mats.stiffness, mats.mass, options.modes)
+                  : solve_shift_invert(mats.stiffness, mats.mass, options.modes, shift, options.backend);
     out.status = ep.status;
     for (Eigen::Index j = 0; j < ep.values.size(); ++j) {
       Mode mode;

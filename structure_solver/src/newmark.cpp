@@ -73,8 +73,8 @@ Status Newmark::step(NewmarkState& s, const Eigen::VectorXd& load_next) const {
     throw std::invalid_argument("Newmark::step: state and load must have size() entries");
   }
   if (status_ != Status::kSuccess) return status_;
-  const Eigen::VectorXd rhs = (load_next - s.load) + m_ * (a2_ * s.qdot + a3_ * s.qddot) +
-                              c_ * (a4_ * s.qdot + a5_ * s.qddot);
+  const Eigen::VectorXd rhs =
+      (load_next - s.load) + m_ * (a2_ * s.qdot + a3_ * s.qddot) + c_ * (a4_ * s.qdot + a5_ * s.qddot);
   const Eigen::VectorXd dq = fac_->solve(rhs);
   if (!dq.allFinite()) return Status::kDiverged;
   const Eigen::VectorXd dqdot = a1_ * dq - a4_ * s.qdot - a5_ * s.qddot;

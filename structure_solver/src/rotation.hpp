@@ -25,7 +25,11 @@ inline Eigen::Vector3d rotation_log(const Eigen::Matrix3d& r) {
   return aa.angle() * aa.axis();
 }
 
-inline Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-inline Eigen::Matrix3d rot_y(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
+inline Eigen::Matrix3d rot_x(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rot_y(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
 
 }  // namespace rotor::structure::detail

@@ -51,7 +51,8 @@ TEST(Coriolis, LowersLagSlightlyAndLeavesFlapAlone) {
     ASSERT_EQ(with.status, Status::kSuccess);
     drop[k] = 1.0 - with.frequency_hz(ModeKind::kLag, 1) / without.frequency_hz(ModeKind::kLag, 1);
     for (int i = 1; i <= 3; ++i) {
-      EXPECT_NEAR(with.frequency_hz(ModeKind::kFlap, i) / without.frequency_hz(ModeKind::kFlap, i), 1.0, 1e-7);
+      EXPECT_NEAR(with.frequency_hz(ModeKind::kFlap, i) / without.frequency_hz(ModeKind::kFlap, i), 1.0,
+                  1e-7);
     }
   }
   EXPECT_GT(drop[0], 0.0);
@@ -68,8 +69,8 @@ TEST(Coriolis, PreconeCouplesFlapAndLag) {
     double flap_lag = 0.0;
     for (int n = 1; n < model.num_nodes(); ++n) {
       for (int j = 1; j < model.num_nodes(); ++j) {
-        flap_lag += std::abs(m.gyroscopic.coeff(model.free_index(dof_index(n, kW)),
-                                                model.free_index(dof_index(j, kV))));
+        flap_lag += std::abs(
+            m.gyroscopic.coeff(model.free_index(dof_index(n, kW)), model.free_index(dof_index(j, kV))));
       }
     }
     if (beta == 0.0) {
@@ -91,6 +92,27 @@ TEST(Coriolis, GyroscopicSolverReducesToSymmetricProblem) {
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(gp.omega[i] / std::sqrt(ep.values[i]), 1.0, 1e-8);
     EXPECT_NEAR(gp.decay[i], 0.0, 1e-6 * gp.omega[i]);
+  }
+}
+
+// Sparse (Arnoldi) and dense gyroscopic paths agree, with Coriolis and precone coupling present.
+TEST(Coriolis, SparseAndDenseGyroscopicPathsAgree) {
+  const BeamModel model(mr1(1e8, 0.05));
+  const StructuralMatrices m = model.assemble(Eigen::VectorXd::Zero(model.num_dofs()));
+  const GyroscopicPairs dense = solve_gyroscopic_dense(m.stiffness, m.mass, m.gyroscopic, 8, -10.0);
+  const GyroscopicPairs sparse = solve_gyroscopic_sparse(m.stiffness, m.mass, m.gyroscopic, 8, -10.0);
+  ASSERT_EQ(dense.status, Status::kSuccess);
+  ASSERT_EQ(sparse.status, Status::kSuccess);
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(sparse.omega[i] / dense.omega[i], 1.0, 1e-8) << "mode " << i;
+  ModalOptions opt;
+  opt.modes = 8;
+  opt.method = EigenMethod::kSparse;
+  const ModalResult a = modal_analysis(model, Eigen::VectorXd::Zero(model.num_dofs()), opt);
+  opt.method = EigenMethod::kDense;
+  const ModalResult b = modal_analysis(model, Eigen::VectorXd::Zero(model.num_dofs()), opt);
+  for (std::size_t i = 0; i < a.modes.size(); ++i) {
+    EXPECT_EQ(a.modes[i].kind, b.modes[i].kind);
+    EXPECT_NEAR(a.modes[i].frequency_hz / b.modes[i].frequency_hz, 1.0, 1e-8);
   }
 }
 

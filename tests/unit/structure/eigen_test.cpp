@@ -45,8 +45,8 @@ TEST_P(ShiftInvert, AgreesWithDenseReference) {
     EXPECT_NEAR(sparse.values[i] / dense.values[i], 1.0, 1e-5) << "mode " << i;
     // Residual check, independent of the dense reference's eps ||K|| / ||M|| limit (pitfall 15).
     const Eigen::VectorXd x = sparse.vectors.col(i);
-    const double res = (m.stiffness * x - sparse.values[i] * (m.mass * x)).norm() /
-                       (sparse.values[i] * (m.mass * x).norm());
+    const double res =
+        (m.stiffness * x - sparse.values[i] * (m.mass * x)).norm() / (sparse.values[i] * (m.mass * x).norm());
     EXPECT_LT(res, 1e-8) << "mode " << i;
   }
   const Eigen::MatrixXd gram = sparse.vectors.transpose() * m.mass * sparse.vectors;
@@ -82,7 +82,8 @@ TEST_P(ShiftInvert, SingularStiffnessWithNegativeShift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ShiftInvert,
-                         ::testing::Values(ShiftInvertBackend::kCholmodLDLT, ShiftInvertBackend::kSimplicialLDLT));
+                         ::testing::Values(ShiftInvertBackend::kCholmodLDLT,
+                                           ShiftInvertBackend::kSimplicialLDLT));
 
 // modal_analysis gives the same classified table from either path.
 TEST(Modal, DenseAndSparseClassifyTheSame) {

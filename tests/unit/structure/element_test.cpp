@@ -1,11 +1,12 @@
 // Element-level properties: shape functions, quadrature, symmetry, rigid-body modes.
 
+#include "rotor/structure/element.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "rotor/structure/beam_model.hpp"
-#include "rotor/structure/element.hpp"
 #include "test_support.hpp"
 
 namespace rotor::structure {

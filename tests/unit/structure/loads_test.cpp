@@ -1,10 +1,11 @@
 // Sectional loads -> consistent nodal loads, and nodal motion -> blade motion at arbitrary stations.
 
+#include "rotor/structure/loads.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rotor/structure/loads.hpp"
 #include "test_support.hpp"
 
 namespace rotor::structure {

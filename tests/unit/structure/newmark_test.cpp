@@ -1,5 +1,7 @@
 // Newmark integrator: first on a 1-DOF oscillator, then on the beam operator.
 
+#include "rotor/structure/newmark.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include "rotor/structure/damping.hpp"
 #include "rotor/structure/equilibrium.hpp"
 #include "rotor/structure/modal.hpp"
-#include "rotor/structure/newmark.hpp"
 #include "test_support.hpp"
 
 namespace rotor::structure {

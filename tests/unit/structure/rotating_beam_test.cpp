@@ -17,7 +17,9 @@ using test::unit_blade;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-double omega_bar(const ModalResult& r, ModeKind kind, int index) { return kTwoPi * r.frequency_hz(kind, index); }
+double omega_bar(const ModalResult& r, ModeKind kind, int index) {
+  return kTwoPi * r.frequency_hz(kind, index);
+}
 
 // T1: non-rotating cantilever, omega_bar = (beta L)^2; the Hermite element converges from above.
 TEST(RotatingBeam, T1NonRotatingCantileverFlap) {
@@ -69,14 +71,16 @@ TEST(RotatingBeam, T2RotatingCantileverMatchesLiteratureTable) {
   ASSERT_EQ(rows.size(), 13u);
   for (const auto& row : rows) {
     const double lambda = std::stod(row[0]);
-    // Lag kept stiff (EI_lag = 400) so its modes do not crowd the flap ones; it does not couple at zero pitch.
+    // Lag kept stiff (EI_lag = 400) so its modes do not crowd the flap ones; it does not couple at zero
+    // pitch.
     const BeamModel model(unit_blade(0.0, lambda, 20, 400.0), no_coriolis());
     const ModalResult r = test::modes_about_undeformed(model);
     ASSERT_EQ(r.status, Status::kSuccess);
     for (int i = 1; i <= 3; ++i) {
       const double ref = std::stod(row[i]);
       EXPECT_LT(rel_err(omega_bar(r, ModeKind::kFlap, i), ref), 1e-3)
-          << "lambda " << lambda << " flap " << i << ": " << omega_bar(r, ModeKind::kFlap, i) << " vs " << ref;
+          << "lambda " << lambda << " flap " << i << ": " << omega_bar(r, ModeKind::kFlap, i) << " vs "
+          << ref;
     }
   }
 }
@@ -157,6 +161,19 @@ TEST(RotatingBeam, T6PinnedRootWithOffset) {
     EXPECT_NEAR(std::pow(omega_bar(r, ModeKind::kFlap, 1) / 10.0, 2), nu_f2[j], 2e-4);
     EXPECT_NEAR(std::pow(omega_bar(r, ModeKind::kLag, 1) / 10.0, 2), nu_l2[j], 2e-4);
   }
+}
+
+// Hinge springs on a (nearly) rigid articulated blade at zero offset: nu^2 = 1 + K_beta / (I_b Omega^2) in
+// flap and nu^2 = K_zeta / (I_b Omega^2) in lag, I_b = m L^3 / 3 about the hinge.
+TEST(RotatingBeam, HingeSpringsStiffenRigidBladeModes) {
+  const double lambda = 5.0, ib = 1.0 / 3.0;
+  BladeDefinition d = unit_blade(0.0, lambda, 8, 1e5);
+  d.sections.sections[0].ei_flap = 1e5;
+  d.root = RootCondition::hinged(0.5 * ib * lambda * lambda, 0.3 * ib * lambda * lambda);
+  const BeamModel model(d, no_coriolis());
+  const ModalResult r = test::modes_about_undeformed(model, 8);
+  EXPECT_NEAR(std::pow(omega_bar(r, ModeKind::kFlap, 1) / lambda, 2), 1.5, 1e-4);
+  EXPECT_NEAR(std::pow(omega_bar(r, ModeKind::kLag, 1) / lambda, 2), 0.3, 1e-4);
 }
 
 // T7: propeller moment shifts every torsion mode by Omega^2 cos 2theta (km2^2 - km1^2)/(km1^2 + km2^2).

@@ -56,7 +56,8 @@ TEST(Static, TorqueMatchesShaftTheory) {
   const BeamModel model(d);
   Eigen::VectorXd tip_load = Eigen::VectorXd::Zero(model.num_dofs());
   tip_load[dof_index(model.num_nodes() - 1, kThetaX)] = mt;
-  EXPECT_NEAR(static_solve(model, tip_load).q[dof_index(model.num_nodes() - 1, kThetaX)] / (mt / gj), 1.0, 1e-8);
+  EXPECT_NEAR(static_solve(model, tip_load).q[dof_index(model.num_nodes() - 1, kThetaX)] / (mt / gj), 1.0,
+              1e-8);
 
   auto exact = [&](double x) { return mt * (x - 0.5 * x * x) / gj; };
   double err_mid[2];
@@ -91,7 +92,8 @@ TEST(Static, RotatingTipDeflectionConvergesAtFourthOrder) {
   EXPECT_LT(tip[2], 1e-3 / 8.0);
 }
 
-// Centrifugal stretch: EA u' = T(x) = m Omega^2 (R^2 - r^2) / 2, so u_tip = m Omega^2 / (2 EA) int (R^2 - r^2).
+// Centrifugal stretch: EA u' = T(x) = m Omega^2 (R^2 - r^2) / 2, so u_tip = m Omega^2 / (2 EA) int (R^2 -
+// r^2).
 TEST(Static, CentrifugalStretchMatchesTension) {
   const double e = 0.2, tip_r = 1.2, omega = 10.0;
   BladeDefinition d = unit_blade(e, omega, 10, 5.0);
@@ -118,7 +120,8 @@ TEST(Static, PreconedBladeBendsBackTowardRotorPlane) {
   const BeamModel model(d);
   const EquilibriumResult eq = static_solve(model, {});
   const double rigid_tip_height = 1.0 * std::sin(0.05);
-  const double tip_w = model.reference_position(model.num_nodes() - 1).z() + eq.q[dof_index(model.num_nodes() - 1, kW)];
+  const double tip_w =
+      model.reference_position(model.num_nodes() - 1).z() + eq.q[dof_index(model.num_nodes() - 1, kW)];
   EXPECT_GT(tip_w, 0.0);
   EXPECT_LT(tip_w, 0.5 * rigid_tip_height);
   EXPECT_LT(eq.iterations, 15);

@@ -17,7 +17,8 @@ RayleighCoefficients rayleigh_from_modal(double omega1, double zeta1, double ome
 // Damping ratio of the Rayleigh model at omega [rad/s].
 double rayleigh_ratio(const RayleighCoefficients& c, double omega);
 
-Eigen::SparseMatrix<double> rayleigh_matrix(const RayleighCoefficients& c, const Eigen::SparseMatrix<double>& m,
+Eigen::SparseMatrix<double> rayleigh_matrix(const RayleighCoefficients& c,
+                                            const Eigen::SparseMatrix<double>& m,
                                             const Eigen::SparseMatrix<double>& k);
 
 }  // namespace rotor::structure

@@ -20,10 +20,14 @@ enum class Status { kSuccess, kNotConverged, kDiverged, kSingular };
 
 constexpr const char* to_string(Status s) {
   switch (s) {
-    case Status::kSuccess: return "success";
-    case Status::kNotConverged: return "not converged";
-    case Status::kDiverged: return "diverged (non-finite values)";
-    case Status::kSingular: return "singular or failed factorisation";
+    case Status::kSuccess:
+      return "success";
+    case Status::kNotConverged:
+      return "not converged";
+    case Status::kDiverged:
+      return "diverged (non-finite values)";
+    case Status::kSingular:
+      return "singular or failed factorisation";
   }
   return "unknown";
 }

@@ -33,9 +33,9 @@ EigenPairs solve_shift_invert(const Eigen::SparseMatrix<double>& k, const Eigen:
 
 struct GyroscopicPairs {
   Status status = Status::kSuccess;
-  Eigen::VectorXd omega;      // [rad/s], ascending, one per conjugate pair
-  Eigen::VectorXd decay;      // real part of the eigenvalue [1/s] (about 0 for a conservative system)
-  Eigen::MatrixXcd vectors;   // displacement part of each eigenvector
+  Eigen::VectorXd omega;     // [rad/s], ascending, one per conjugate pair
+  Eigen::VectorXd decay;     // real part of the eigenvalue [1/s] (about 0 for a conservative system)
+  Eigen::MatrixXcd vectors;  // displacement part of each eigenvector
 };
 
 // Dense state-space solution of (lambda^2 M + lambda G + K) x = 0 through the shifted inverse
@@ -44,5 +44,11 @@ struct GyroscopicPairs {
 GyroscopicPairs solve_gyroscopic_dense(const Eigen::SparseMatrix<double>& k,
                                        const Eigen::SparseMatrix<double>& m,
                                        const Eigen::SparseMatrix<double>& g, int nev, double sigma);
+
+// Sparse counterpart: Spectra GenEigsSolver (Arnoldi) on the same shifted inverse, applied through one
+// sparse LU of K + sigma G + sigma^2 M (n x n); for large models. Results as solve_gyroscopic_dense.
+GyroscopicPairs solve_gyroscopic_sparse(const Eigen::SparseMatrix<double>& k,
+                                        const Eigen::SparseMatrix<double>& m,
+                                        const Eigen::SparseMatrix<double>& g, int nev, double sigma);
 
 }  // namespace rotor::structure

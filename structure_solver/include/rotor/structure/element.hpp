@@ -39,14 +39,14 @@ struct PhysicsOptions {
   bool inplane_softening = true;  // false reproduces the seed's lag error (~20 % high at 1000 rpm)
   bool coriolis = true;           // gyroscopic matrix in modal analysis and in the Newmark damping operator
   TorsionCentrifugalTerm torsion_term = TorsionCentrifugalTerm::kPropellerMoment;
-  int gauss_points = 5;           // per element, 2..6; T is quadratic for uniform mass
+  int gauss_points = 5;  // per element, 2..6; T is quadratic for uniform mass
 };
 
 // Hermite / linear interpolation rows at xi for an element of length l [m]; derivatives are d/dx.
 struct ShapeRows {
-  Eigen::Matrix<double, 1, 12> u, v, w, phi;         // values
-  Eigen::Matrix<double, 1, 12> du, dv, dw, dphi;     // first derivatives
-  Eigen::Matrix<double, 1, 12> ddv, ddw;             // second derivatives
+  Eigen::Matrix<double, 1, 12> u, v, w, phi;      // values
+  Eigen::Matrix<double, 1, 12> du, dv, dw, dphi;  // first derivatives
+  Eigen::Matrix<double, 1, 12> ddv, ddw;          // second derivatives
   // Point kinematics: rows (u, v, w, theta_x, theta_y, theta_z) = (u, v, w, phi, -w', v').
   Eigen::Matrix<double, 6, 12> point() const;
 };
@@ -61,12 +61,12 @@ GaussRule gauss_rule(int n);
 
 // Everything the element integrals need about one element in its current configuration.
 struct ElementGeometry {
-  Eigen::Matrix3d frame;          // (t, c, n) columns, hub axes
-  Eigen::Vector3d node_a, node_b; // current elastic-axis positions [m]
-  double length = 0.0;            // reference length [m] (shape functions use it)
-  double span_a = 0.0;            // spanwise coordinate of node a [m]
-  Vector12 local_deformation;     // corotational local DOF (zero in the reference configuration)
-  double pitch_mid = 0.0;         // section pitch used in `frame` [rad]
+  Eigen::Matrix3d frame;           // (t, c, n) columns, hub axes
+  Eigen::Vector3d node_a, node_b;  // current elastic-axis positions [m]
+  double length = 0.0;             // reference length [m] (shape functions use it)
+  double span_a = 0.0;             // spanwise coordinate of node a [m]
+  Vector12 local_deformation;      // corotational local DOF (zero in the reference configuration)
+  double pitch_mid = 0.0;          // section pitch used in `frame` [rad]
 };
 
 // Sections at the Gauss points, with the twist of each section relative to the element frame.

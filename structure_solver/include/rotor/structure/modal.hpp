@@ -20,9 +20,9 @@ const char* to_string(ModeKind k);
 struct Mode {
   double frequency_hz = 0.0;
   ModeKind kind = ModeKind::kFlap;
-  int kind_index = 0;                      // 1-based number within its kind (flap 1, flap 2, ...)
+  int kind_index = 0;                       // 1-based number within its kind (flap 1, flap 2, ...)
   std::array<double, 4> energy_fraction{};  // indexed by ModeKind; mean of kinetic and strain fractions
-  Eigen::VectorXd shape;                   // full vector (6 per node), largest entry +1
+  Eigen::VectorXd shape;                    // full vector (6 per node), largest entry +1
 };
 
 enum class EigenMethod { kAuto, kDense, kSparse };
@@ -46,8 +46,9 @@ struct ModalResult {
 };
 
 // Modes of the model linearised about q_full (total displacement, full vector; zero = undeformed).
-// With PhysicsOptions::coriolis the gyroscopic problem is solved (dense state space); otherwise the
-// symmetric K x = omega^2 M x (dense or Spectra shift-invert).
-ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full, const ModalOptions& options = {});
+// With PhysicsOptions::coriolis the gyroscopic problem is solved (state space, dense or Spectra Arnoldi);
+// otherwise the symmetric K x = omega^2 M x (dense or Spectra shift-invert). ModalOptions::method picks.
+ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full,
+                           const ModalOptions& options = {});
 
 }  // namespace rotor::structure

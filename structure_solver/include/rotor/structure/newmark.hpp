@@ -39,8 +39,8 @@ class Newmark {
   // Throws std::invalid_argument for inconsistent sizes, dt <= 0 or parameters outside the
   // unconditionally stable range (delta >= 1/2, alpha >= (delta + 1/2)^2 / 4). Factorisation failure is
   // reported by status().
-  Newmark(Eigen::SparseMatrix<double> m, Eigen::SparseMatrix<double> c, Eigen::SparseMatrix<double> k, double dt,
-          NewmarkParameters params = {});
+  Newmark(Eigen::SparseMatrix<double> m, Eigen::SparseMatrix<double> c, Eigen::SparseMatrix<double> k,
+          double dt, NewmarkParameters params = {});
   ~Newmark();
   Newmark(Newmark&&) noexcept;
   Newmark& operator=(Newmark&&) noexcept;
@@ -50,8 +50,8 @@ class Newmark {
   int size() const { return static_cast<int>(m_.rows()); }
 
   // Consistent start: q'' from M q'' = P - C q' - K q.
-  NewmarkState initial_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, const Eigen::VectorXd& load,
-                             double time = 0.0) const;
+  NewmarkState initial_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                             const Eigen::VectorXd& load, double time = 0.0) const;
 
   // @pre state from initial_state() or a previous step, status() == kSuccess.
   // @post state advanced by dt to load_next; returns kDiverged on non-finite results (state unchanged).
