@@ -54,13 +54,28 @@ std::vector<double> geometric(int n, double d, double L) {
   return s;
 }
 
-// Circle angle for the section parameter t: theta ~ sqrt(distance) near the cusp, so that the
-// chordwise spacing at the trailing edge is finite (the map alone clusters it quadratically).
-double joukowski_angle(double t) {
+// Circle angle for the section parameter t. The chordwise position follows the same LE/TE-clustered
+// distribution as naca4() (finite spacing at both ends), inverted by bisection on the circle angle:
+// a parametrisation in the circle angle alone collapses the LE spacing (theta - pi ~ (1-u)^2) or the
+// TE spacing (distance ~ theta^2 at the cusp).
+double joukowski_x_of_theta(double m, double th) {
+  const double a = 1.0 + m;
+  const cplx z = cplx(-m, 0.0) + a * std::exp(cplx(0.0, th));
+  const double xle = -(1.0 + 2 * m) - 1.0 / (1.0 + 2 * m), c = 2.0 + (1.0 + 2 * m) + 1.0 / (1.0 + 2 * m);
+  return ((z + 1.0 / z).real() - xle) / c;
+}
+
+double joukowski_angle(double m, double t) {
   const bool upper = t <= 0.5;
-  const double u = upper ? 2.0 * t : 2.0 - 2.0 * t;  // 0 at TE, 1 at LE
-  const double g = std::sqrt(std::max(0.0, u * (2.0 - u)));
-  return upper ? kPi * g : 2.0 * kPi - kPi * g;
+  const double sv = upper ? 1.0 - 2.0 * t : 2.0 * t - 1.0;  // 0 at the LE, 1 at the TE
+  const double X = 0.5 * (1.0 - std::cos(0.5 * kPi * sv)) + 0.25 * (1.0 - std::cos(kPi * sv));
+  double lo = 0.0, hi = kPi;  // X(0) = 1 (TE), X(pi) = 0 (LE), decreasing
+  for (int it = 0; it < 80; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (joukowski_x_of_theta(m, mid) > X ? lo : hi) = mid;
+  }
+  const double th = 0.5 * (lo + hi);
+  return upper ? th : 2.0 * kPi - th;
 }
 
 struct P2 {
@@ -220,7 +235,7 @@ SectionShape Joukowski::shape() const {
   const double a = 1.0 + m, c = chord(), mm = m;
   const double xle = -(1.0 + 2 * m) - 1.0 / (1.0 + 2 * m);
   return [=](double t) {
-    const cplx z = cplx(-mm, 0.0) + a * std::exp(cplx(0.0, joukowski_angle(t)));
+    const cplx z = cplx(-mm, 0.0) + a * std::exp(cplx(0.0, joukowski_angle(mm, t)));
     const cplx zeta = z + 1.0 / z;
     return std::pair<double, double>{(zeta.real() - xle) / c, zeta.imag() / c};
   };
@@ -231,7 +246,7 @@ double Joukowski::exact_cl(double alpha) const { return 8.0 * kPi * (1.0 + m) * 
 double Joukowski::exact_cp(double t, double alpha) const {
   const double a = 1.0 + m;
   const cplx zc(-m, 0.0);
-  const cplx z = zc + a * std::exp(cplx(0.0, joukowski_angle(t)));
+  const cplx z = zc + a * std::exp(cplx(0.0, joukowski_angle(m, t)));
   const double G = 4.0 * kPi * a * std::sin(alpha);
   const cplx W = std::exp(cplx(0, -alpha)) - a * a * std::exp(cplx(0, alpha)) / ((z - zc) * (z - zc)) +
                  cplx(0, 1) * G / (2.0 * kPi * (z - zc));
@@ -287,7 +302,9 @@ Grid make_airfoil_grid(const SectionShape& shape, const CGridSpec& sp, double pi
   g.jmin.assign(g.ni, JminType::Wall);
   g.partner.assign(g.ni, -1);
   for (int i = 0; i < g.ni; ++i) {
-    const bool wake = i <= g.n_wake || i >= g.ni - 1 - g.n_wake;  // TE pair belongs to the cut
+    // The trailing-edge pair (i = n_wake, ni-1-n_wake) are wall nodes; the cut starts one node
+    // downstream. The Kutta condition sets Gamma = Phi_upper,TE - Phi_lower,TE.
+    const bool wake = i < g.n_wake || i > g.ni - 1 - g.n_wake;
     if (wake) {
       g.jmin[i] = JminType::Cut;
       g.partner[i] = g.ni - 1 - i;
@@ -338,7 +355,7 @@ Grid make_blade_grid(const SectionShape& shape, const BladeGridSpec& sp, double 
   for (int i = 0; i < g.ni; ++i) g.partner[i] = g.ni - 1 - i;
   for (int k = 0; k < g.nk; ++k)
     for (int i = 0; i < g.ni; ++i) {
-      const bool wake = i <= g.n_wake || i >= g.ni - 1 - g.n_wake;
+      const bool wake = i < g.n_wake || i > g.ni - 1 - g.n_wake;
       if (wake || k > g.k_tip) g.jmin[g.sidx(i, k)] = JminType::Cut;
     }
   g.update_ghost_coordinates();

@@ -16,14 +16,23 @@ namespace {
 constexpr double kGm1 = kGamma - 1.0;
 constexpr double kArgFloor = 1e-3;  // floor of the Bernoulli bracket (vacuum guard)
 
+// Node difference along d: central inside, second-order one-sided at the ends of a line (a
+// first-order end difference made the boundary-node density O(h) and the density error next to
+// Dirichlet boundaries converge at only ~1.5 in the max norm).
 template <class T>
 T diff(const std::vector<T>& f, const Grid& g, int i, int j, int k, int d) {
-  int a[3] = {i, j, k}, b[3] = {i, j, k};
   const int lo[3] = {0, -1, 0}, hi[3] = {g.ni - 1, g.nj - 1, g.nk - 1};
-  double w = 0.5;
-  if (a[d] > lo[d]) --a[d]; else w = 1.0;
-  if (b[d] < hi[d]) ++b[d]; else w = 1.0;
-  return (f[g.idx(b[0], b[1], b[2])] - f[g.idx(a[0], a[1], a[2])]) * w;
+  const int c[3] = {i, j, k};
+  auto at = [&](int off) {
+    int p[3] = {i, j, k};
+    p[d] += off;
+    return f[g.idx(p[0], p[1], p[2])];
+  };
+  const int len = hi[d] - lo[d] + 1;
+  if (c[d] > lo[d] && c[d] < hi[d]) return (at(1) - at(-1)) * 0.5;
+  if (len < 3) return c[d] == lo[d] ? at(1) - at(0) : at(0) - at(-1);
+  if (c[d] == lo[d]) return (at(0) * -3.0 + at(1) * 4.0 - at(2)) * 0.5;
+  return (at(0) * 3.0 - at(-1) * 4.0 + at(-2)) * 0.5;
 }
 
 // Thomas algorithm, in place on r. a: sub, b: diag, c: super.
@@ -184,7 +193,12 @@ void PotentialSolver::compute_frame_terms() {
         for (int d = 0; d < dims_; ++d) {
           const std::size_t m = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
           if (d == 1 && wall) {
-            df += 2 * wf[d][n]; dg += 2 * f_[d].wg[n];
+            // Half cell on the wall: the wall face is part of the closed cell. Its frame and grid
+            // fluxes must be included, or the correction re-injects the onset flow through the
+            // body (the wall becomes transparent to V_f; this was the zero-lift bug).
+            const Vec3& S1 = s1_[n];
+            df += 2 * (wf[d][n] - dot(S1, frame_.at(g.x[n])));
+            dg += 2 * (f_[d].wg[n] - dot(S1, g.xdot[n]));
           } else {
             df += wf[d][n] - wf[d][m]; dg += f_[d].wg[n] - f_[d].wg[m];
           }
@@ -259,8 +273,8 @@ void PotentialSolver::update_circulation(bool steady) {
       for (int i = 0; i < g.ni; ++i) G[i] = 0.0;
       continue;
     }
-    // Kutta condition: the TE node pair is part of the cut (its equation straddles the cut, which
-    // forces smooth flow off the TE); the circulation is the jump of that pair.
+    // Kutta condition: the TE node pair are wall nodes (two storage nodes at one point, each with its
+    // own half-cell balance); the jump between them is the circulation shed into the cut.
     const double gte = phi_[g.idx(iu, 0, k)] - phi_[g.idx(il, 0, k)];
     G[iu] = gte;
     for (int i = iu - 1; i >= 0; --i) {
@@ -288,7 +302,6 @@ void PotentialSolver::enforce_cut_jumps() {
       if (opt_.far_field == FarFieldType::Fixed && !solved(i, 0, k)) continue;
       const int p = g.partner[i];
       if (p == i) continue;
-      if (i == g.i_te_upper() && g.jmin[g.sidx(i + 1, k)] == JminType::Wall) continue;  // defines Gamma
       const double G = gamma_[g.sidx(i, k)];
       double& pu = phi_[g.idx(i, 0, k)];
       double& pl = phi_[g.idx(p, 0, k)];
@@ -326,42 +339,48 @@ double PotentialSolver::phi_far(std::size_t n) const {
   return G * (0.5 - (tpg + delta) / (2 * kPi));
 }
 
-void PotentialSolver::apply_boundary_conditions(bool steady) {
-  if (opt_.far_field == FarFieldType::Fixed) return;
+// Value a far-field node b should take, with c its inward neighbour along the grid line.
+double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool steady) const {
   const Grid& g = g_;
-  const bool bdf2 = !steady && opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
-  auto bc = [&](std::size_t b, std::size_t c) {
-    const double fb = phi_far(b), fc = phi_far(c);
-    if (opt_.far_field == FarFieldType::Dirichlet) {
-      phi_[b] = fb;
-      return;
-    }
-    Vec3 nvec = g.x[b] - g.x[c];
-    const double dn = norm(nvec);
-    nvec *= 1.0 / dn;
-    const double qn = dot(relative_velocity(b), nvec);
-    const double a = std::sqrt(std::max(a2_[b], 1e-12));
-    if (qn <= -a) {
-      phi_[b] = fb;
-      return;
-    }
-    const double pc = phi_[c] - fc;
-    if (steady) {
-      phi_[b] = fb + pc;
-      return;
-    }
-    const double ct = 1.0 / dtau_eff_;
-    const double ps = (bdf2 ? (4.0 * phi_n_[b] - phi_nm1_[b]) / 3.0 : phi_n_[b]) - fb;
-    const double cn = (qn + a) / dn;
-    phi_[b] = fb + (ct * ps + cn * pc) / (ct + cn);
-  };
+  const double fb = phi_far(b), fc = phi_far(c);
+  if (opt_.far_field == FarFieldType::Dirichlet) return fb;
+  Vec3 nvec = g.x[b] - g.x[c];
+  const double dn = norm(nvec);
+  nvec *= 1.0 / dn;
+  const double qn = dot(relative_velocity(b), nvec);
+  const double a = std::sqrt(std::max(a2_[b], 1e-12));
+  if (qn <= -a) return fb;
+  const double pc = phi_[c] - fc;
+  if (steady) {
+    // Steady limit of Phi_t + (q_n + a) Phi_n = 0 is Phi_n = 0 (of the disturbance beyond the vortex),
+    // which leaves the level of Phi free when every face is subsonic. The Newton path pins it by
+    // taking the Dirichlet value on inflow faces (q_n < 0).
+    if (opt_.steady_method == SteadyMethod::Newton && qn < 0) return fb;
+    return fb + pc;
+  }
+  const bool bdf2 = opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+  const double ct = 1.0 / dtau_eff_;
+  const double ps = (bdf2 ? (4.0 * phi_n_[b] - phi_nm1_[b]) / 3.0 : phi_n_[b]) - fb;
+  const double cn = (qn + a) / dn;
+  return fb + (ct * ps + cn * pc) / (ct + cn);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> PotentialSolver::far_field_pairs() const {
+  const Grid& g = g_;
+  std::vector<std::pair<std::size_t, std::size_t>> out;
   for (int k = 0; k < g.nk; ++k) {
     for (int j = 0; j < g.nj; ++j) {
-      bc(g.idx(0, j, k), g.idx(1, j, k));
-      bc(g.idx(g.ni - 1, j, k), g.idx(g.ni - 2, j, k));
+      out.emplace_back(g.idx(0, j, k), g.idx(1, j, k));
+      out.emplace_back(g.idx(g.ni - 1, j, k), g.idx(g.ni - 2, j, k));
     }
-    for (int i = 1; i < g.ni - 1; ++i) bc(g.idx(i, g.nj - 1, k), g.idx(i, g.nj - 2, k));
+    for (int i = 1; i < g.ni - 1; ++i) out.emplace_back(g.idx(i, g.nj - 1, k), g.idx(i, g.nj - 2, k));
   }
+  return out;
+}
+
+void PotentialSolver::apply_boundary_conditions(bool steady) {
+  if (opt_.far_field == FarFieldType::Fixed) return;
+  for (const auto& [b, c] : far_field_pairs()) phi_[b] = far_field_value(b, c, steady);
 }
 
 void PotentialSolver::compute_density(bool steady) {
@@ -572,6 +591,8 @@ SolveStatus PotentialSolver::check_and_restore(const std::vector<double>& backup
 }
 
 SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, std::vector<IterationRecord>* history) {
+  if (opt_.steady_method == SteadyMethod::Newton && dims_ == 2)
+    return solve_steady_newton(max_iterations, tolerance, history);
   const std::vector<double> backup = phi_;
   double res0 = -1;
   IterationRecord rec;
@@ -613,12 +634,17 @@ SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, 
   const double r = evaluate_residual(true, rec);
   const SolveStatus st = check_and_restore(backup, res0, r);
   if (st != SolveStatus::Ok) return st;
+  finish_steady();
+  return r <= tolerance * res0 ? SolveStatus::Ok : SolveStatus::NotConverged;
+}
+
+// A converged steady state becomes the time levels n and n-1 of a following unsteady run.
+void PotentialSolver::finish_steady() {
   mass_cur_.assign(g_.size(), 0.0);
   for (std::size_t n = 0; n < g_.size(); ++n) mass_cur_[n] = rho_[n] * vol_[n];
   mass_n_ = mass_nm1_ = mass_cur_;
   phi_n_ = phi_nm1_ = phi_;
   gamma_n_ = gamma_nm1_ = gamma_;
-  return r <= tolerance * res0 ? SolveStatus::Ok : SolveStatus::NotConverged;
 }
 
 SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {

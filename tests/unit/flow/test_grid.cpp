@@ -14,10 +14,13 @@ TEST(FlowGrid, AirfoilCGridIsValidAndClosed) {
   // upper and lower TE coincide, wake nodes coincide with their partners
   const Vec3 a = g.x[g.idx(g.i_te_upper(), 0, 0)], b = g.x[g.idx(g.i_te_lower(), 0, 0)];
   EXPECT_LT(norm(a - b), 1e-12);
-  for (int i = 0; i <= g.n_wake; ++i) {
+  for (int i = 0; i < g.n_wake; ++i) {
     EXPECT_EQ(g.jmin[i], JminType::Cut);
     EXPECT_LT(norm(g.x[g.idx(i, 0, 0)] - g.x[g.idx(g.partner[i], 0, 0)]), 1e-12);
   }
+  // the trailing-edge pair are wall nodes (Kutta: Gamma = Phi_TE,upper - Phi_TE,lower)
+  EXPECT_EQ(g.jmin[g.i_te_upper()], JminType::Wall);
+  EXPECT_EQ(g.jmin[g.i_te_lower()], JminType::Wall);
   EXPECT_EQ(g.jmin[g.i_te_upper() + 1], JminType::Wall);
   // chord 1 along -y (LE toward +y), LE at y = pitch_axis
   const Vec3 le = g.x[g.idx(g.ni / 2, 0, 0)];

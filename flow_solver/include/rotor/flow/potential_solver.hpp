@@ -21,6 +21,7 @@
 //   (optionally set Phi on Fixed boundaries via phi(), then refresh())
 //   steady:   s.solve_steady(max_iter, tol, &history)
 //   unsteady: per step: [s.set_frame(...)] [s.set_grid_positions(x_next)] s.step(&history)
+#include <utility>
 #include <vector>
 
 #include "rotor/flow/grid.hpp"
@@ -35,6 +36,13 @@ struct FrameMotion {
   Vec3 at(const Vec3& x) const { return hub_velocity + cross(Vec3{0, 0, omega}, x); }
 };
 
+/// Steady solution method (solve_steady).
+enum class SteadyMethod : std::uint8_t {
+  Newton,      ///< 2-D: Newton on the discrete steady equations, finite-difference Jacobian (coloured),
+               ///< sparse LU, pseudo-transient continuation; Gamma is an unknown with the Kutta row
+  PseudoTime,  ///< cycled pseudo-time steps of the AF scheme (any grid)
+};
+
 struct SolverOptions {
   FarFieldType far_field = FarFieldType::Characteristic;
   TimeScheme time_scheme = TimeScheme::BDF2;
@@ -47,6 +55,10 @@ struct SolverOptions {
   double steady_dt_min = 0.05;  ///< pseudo time step cycle (steady mode), geometric
   double steady_dt_max = 20.0;
   int steady_cycle = 8;
+  SteadyMethod steady_method = SteadyMethod::Newton;
+  /// Newton: initial pseudo-transient CFL (diagonal shift |J_nn| / CFL on mass rows), grown as the
+  /// residual falls (switched evolution relaxation); large values give plain Newton.
+  double newton_cfl0 = 1e3;
   double divergence_limit = 1e8;  ///< residual growth factor treated as divergence
 };
 
@@ -117,6 +129,12 @@ class PotentialSolver {
   Vec3 node_gradient(std::size_t n) const;
   bool solved(int i, int j, int k) const;
   double phi_far(std::size_t n) const;
+  double far_field_value(std::size_t b, std::size_t c, bool steady) const;
+  /// (boundary node, inward neighbour) pairs of the far-field boundaries.
+  std::vector<std::pair<std::size_t, std::size_t>> far_field_pairs() const;
+  SolveStatus solve_steady_newton(int max_iterations, double tolerance, std::vector<IterationRecord>* history);
+  void newton_system(double gamma, std::vector<double>& F);
+  void finish_steady();
   SolveStatus check_and_restore(const std::vector<double>& backup, double res0, double res);
 
   Grid g_;
@@ -143,6 +161,7 @@ class PotentialSolver {
   std::vector<double> gamma_, gamma_n_, gamma_nm1_;
   std::vector<double> mass_cur_;
   std::vector<Vec3> grad_;  // node gradient of Phi (last density evaluation)
+  std::vector<double> held_;  // Newton: values of held (Fixed) nodes at the start of the solve
   bool have_nm1_ = false;
   bool grid_moving_ = false;
 };
