@@ -8,9 +8,8 @@ int main(int argc, char** argv) {
   prog.default_name = "flow";
   prog.role = "flow";
   prog.usage = {false, false, true, true};
-  prog.serve = [](rotor::coupling::Participant& p, const rotor::config::Case& c, rotor::coupling::Duration t,
-                  const rotor::coupling::NodeHooks& hooks) {
-    rotor::coupling::run_mock_flow_node(p, rotor::app::mock_flow_settings(c), t, hooks);
+  prog.serve = [](rotor::coupling::Participant& p, const rotor::config::Case& c, const rotor::app::ServeContext& x) {
+    rotor::coupling::run_mock_flow_node(p, rotor::app::mock_flow_settings(c), x.timeout, x.hooks);
   };
   return rotor::app::participant_main(argc, argv, prog);
 }

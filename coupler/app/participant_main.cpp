@@ -79,12 +79,15 @@ int serve(const Args& args, const ParticipantProgram& prog) {
     return 2;
   }
   std::cerr << prog.program << ": joined run " << run_id << " as '" << p.info().name << "' (case " << c.name() << ")\n";
-  coupling::NodeHooks hooks;
-  hooks.save_checkpoint = [&](std::int64_t step, const coupling::BladeMotion& s) { save_checkpoint(out, p, step, s); };
-  hooks.restore_checkpoint = [&](std::int64_t step) { return load_checkpoint(out, p, step); };
-  const coupling::Duration timeout(static_cast<long>(c.coupling().timeout() * 4000));
+  ServeContext context;
+  context.hooks.save_checkpoint = [&](std::int64_t step, const coupling::BladeMotion& s) {
+    save_checkpoint(out, p, step, s);
+  };
+  context.hooks.restore_checkpoint = [&](std::int64_t step) { return load_checkpoint(out, p, step); };
+  context.timeout = coupling::Duration(static_cast<long>(c.coupling().timeout() * 4000));
+  context.out_dir = out;
   try {
-    prog.serve(p, c, timeout, hooks);
+    prog.serve(p, c, context);
   } catch (const coupling::CouplingTimeout&) {
     throw;
   } catch (const std::exception& e) {

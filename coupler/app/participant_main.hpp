@@ -9,15 +9,19 @@
 
 namespace rotor::app {
 
+struct ServeContext {
+  coupling::Duration timeout;  ///< bounds every wait for the coordinator
+  coupling::NodeHooks hooks;   ///< checkpoint storage in out_dir/checkpoints
+  std::string out_dir;         ///< this participant's output folder (--out)
+};
+
 struct ParticipantProgram {
   std::string program;  ///< e.g. "rotor-mock-flow"
   std::string default_name;
   std::string role;     ///< "flow" or "structure"
   config::Usage usage;  ///< sections of the case this participant needs
-  /// Runs the command loop after join; `timeout` bounds every wait for the coordinator.
-  std::function<void(coupling::Participant&, const config::Case&, coupling::Duration timeout,
-                     const coupling::NodeHooks&)>
-      serve;
+  /// Runs the command loop after join.
+  std::function<void(coupling::Participant&, const config::Case&, const ServeContext&)> serve;
 };
 
 int participant_main(int argc, char** argv, const ParticipantProgram& prog);

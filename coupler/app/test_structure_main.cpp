@@ -8,10 +8,9 @@ int main(int argc, char** argv) {
   prog.default_name = "structure";
   prog.role = "structure";
   prog.usage = {true, false, false, true};
-  prog.serve = [](rotor::coupling::Participant& p, const rotor::config::Case& c, rotor::coupling::Duration t,
-                  const rotor::coupling::NodeHooks& hooks) {
+  prog.serve = [](rotor::coupling::Participant& p, const rotor::config::Case& c, const rotor::app::ServeContext& x) {
     rotor::coupling::LinearTestStructure model(rotor::app::linear_structure_settings(c));
-    rotor::coupling::run_linear_structure_node(p, model, t, hooks);
+    rotor::coupling::run_linear_structure_node(p, model, x.timeout, x.hooks);
   };
   return rotor::app::participant_main(argc, argv, prog);
 }

@@ -73,10 +73,8 @@ int main(int argc, char** argv) {
   prog.default_name = "structure";
   prog.role = "structure";
   prog.usage = {true, false, false, true};
-  std::string out = ".";
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::string(argv[i]) == "--out") out = argv[i + 1];
-  prog.serve = [out](coupling::Participant& p, const config::Case& c, coupling::Duration t,
-                     const coupling::NodeHooks&) { serve(p, c, t, out); };
+  prog.serve = [](coupling::Participant& p, const config::Case& c, const app::ServeContext& x) {
+    serve(p, c, x.timeout, x.out_dir);
+  };
   return app::participant_main(argc, argv, prog);
 }
