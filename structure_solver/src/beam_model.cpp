@@ -210,7 +210,8 @@ StructuralMatrices BeamModel::assemble(const Eigen::VectorXd& q) const {
   tk.reserve(reserve);
   tg.reserve(physics_.coriolis ? reserve : 0);
   for (int k = 0; k < num_elements(); ++k) {
-    const ElementMatrices em = element_matrices(geom[k], sec[k], rule_, def_.rotor_speed, physics_);
+    ElementMatrices em = element_matrices(geom[k], sec[k], rule_, def_.rotor_speed, physics_);
+    em.stiffness += element_moment_stiffness(geom[k], sec[k], rule_);
     int map[12];
     for (int j = 0; j < 12; ++j) map[j] = free_index_[kDofsPerNode * k + j];
     for (int c = 0; c < 12; ++c) {

@@ -246,6 +246,28 @@ Vector12 element_centrifugal_load(const ElementGeometry& g, const ElementSection
   return element_rotation(g.frame).transpose() * f_l;
 }
 
+Matrix12 element_moment_stiffness(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule) {
+  Matrix12 k_l = Matrix12::Zero();
+  for (int i = 0; i < rule.n; ++i) {
+    const PointState ps = point_state(g, s, rule, i);
+    add_elastic(ps, k_l);
+    add_geometric(ps, s.tension[i], k_l);
+  }
+  Vector12 f_l = k_l * g.local_deformation;
+  f_l(0) = f_l(6) = 0.0;
+  if (f_l.squaredNorm() == 0.0) return Matrix12::Zero();
+  const Eigen::Vector3d t = g.frame.col(0), c = g.frame.col(1), n = g.frame.col(2);
+  const double l = (g.node_b - g.node_a).norm();
+  // Frame rotation: about t the mean nodal twist, about c and n the chord's transverse motion.
+  Eigen::Matrix<double, 3, 12> w = Eigen::Matrix<double, 3, 12>::Zero();
+  w.block<3, 3>(0, 3) = w.block<3, 3>(0, 9) = 0.5 * t * t.transpose();
+  w.block<3, 3>(0, 0) = (c * n.transpose() - n * c.transpose()) / l;
+  w.block<3, 3>(0, 6) = -w.block<3, 3>(0, 0);
+  Matrix12 k = Matrix12::Zero();
+  for (int b = 0; b < 4; ++b) k.block<3, 12>(3 * b, 0) = -skew(g.frame * f_l.segment<3>(3 * b)) * w;
+  return 0.5 * (k + k.transpose());
+}
+
 Vector12 element_internal_force(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule) {
   Matrix12 k_l = Matrix12::Zero();
   for (int i = 0; i < rule.n; ++i) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "rotor/structure/equilibrium.hpp"
@@ -140,6 +141,62 @@ TEST(Static, NonConvergenceIsAStatus) {
   EXPECT_NO_THROW(eq = solve_equilibrium(model, {}, opt));
   EXPECT_EQ(eq.status, Status::kNotConverged);
   EXPECT_FALSE(eq.message.empty());
+}
+
+}  // namespace
+}  // namespace rotor::structure
+
+namespace rotor::structure {
+namespace {
+
+// The tangent of assemble() is the derivative of the equilibrium residual (finite differences), on a
+// coned, pitched blade bent back by the centrifugal field so the steady moments matter. The modal
+// stiffness of the low modes agrees to a few 1e-4: the tangent leaves out the follower part of the
+// propeller moment and the tension's dependence on the geometry (without the moment stiffness the
+// two flap modes and a lag-torsion mode miss the bound, by up to 1.3e-3).
+TEST(Static, TangentMatchesResidualDerivativeAtBentEquilibrium) {
+  BladeDefinition d = unit_blade(0.1, 6.0, 8, 5.0);
+  d.precone = 0.1;
+  d.collective = 0.2;
+  d.sections.sections[0].gj = 0.3;
+  const BeamModel model(d, test::no_coriolis());
+  const EquilibriumResult eq = solve_equilibrium(model);
+  ASSERT_EQ(eq.status, Status::kSuccess);
+  const StructuralMatrices m = model.assemble(eq.q);
+  const Eigen::MatrixXd k = Eigen::MatrixXd(m.stiffness);
+  const int n = model.num_free_dofs();
+  auto residual = [&](const Eigen::VectorXd& q) {
+    return Eigen::VectorXd(model.reduce(model.centrifugal_load(q) - model.internal_force(q)));
+  };
+  // Perturb as the modal DOF are defined: translations add, rotations compose as spatial increments
+  // R' = exp(h e_k) R (the nodal DOF hold the total rotation vector).
+  auto perturbed = [&](int free_dof, double h) {
+    Eigen::VectorXd q = eq.q;
+    int full = 0;
+    while (model.free_index(full) != free_dof) ++full;
+    const int node = full / kDofsPerNode, local = full % kDofsPerNode;
+    if (local < 3) {
+      q[full] += h;
+      return q;
+    }
+    const Eigen::Vector3d theta = q.segment<3>(dof_index(node, kThetaX));
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(local - 3)).toRotationMatrix() *
+        (theta.norm() > 0 ? Eigen::AngleAxisd(theta.norm(), theta.normalized()).toRotationMatrix()
+                          : Eigen::Matrix3d::Identity());
+    const Eigen::AngleAxisd aa(r);
+    q.segment<3>(dof_index(node, kThetaX)) = aa.angle() * aa.axis();
+    return q;
+  };
+  Eigen::MatrixXd k_fd(n, n);
+  for (int j = 0; j < n; ++j) {
+    k_fd.col(j) = -(residual(perturbed(j, 1e-6)) - residual(perturbed(j, -1e-6))) / 2e-6;
+  }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(k, Eigen::MatrixXd(m.mass));
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::VectorXd x = es.eigenvectors().col(i);
+    EXPECT_NEAR(x.dot(k_fd * x) / x.dot(k * x), 1.0, 5e-4) << "mode " << i;
+  }
 }
 
 }  // namespace

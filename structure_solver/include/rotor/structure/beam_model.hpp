@@ -21,7 +21,7 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 struct StructuralMatrices {
   SparseMatrix mass;        // M
-  SparseMatrix stiffness;   // K = KE + KG + KC (+ hinge springs): tangent about the configuration
+  SparseMatrix stiffness;   // K = KE + KG + KC + moment stiffness (+ hinge springs), tangent about q
   SparseMatrix gyroscopic;  // G (skew), zero when PhysicsOptions::coriolis is off
 };
 

@@ -91,6 +91,12 @@ Vector12 element_centrifugal_load(const ElementGeometry& g, const ElementSection
 // Corotational internal force: G^T (KE + KG) d_local, hub axes.
 Vector12 element_internal_force(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule);
 
+// Geometric stiffness of the element's end shears and moments turning with the corotational frame,
+// -[F_k]x W per 3-vector block (W: frame rotation from nodal DOF), symmetrised. The axial force is left
+// out: its (string) part is already in KG through the Hermite tension term. Zero about the undeformed
+// blade; it carries the steady bending moment into the tangent (precone, droop, steady loads).
+Matrix12 element_moment_stiffness(const ElementGeometry& g, const ElementSections& s, const GaussRule& rule);
+
 // 12x12 transformation G (local = G * global).
 Matrix12 element_rotation(const Eigen::Matrix3d& frame);
 

@@ -3,8 +3,10 @@
 //
 // Newton iteration on r(q) = F_centrifugal(q) + F_external - f_internal(q) = 0 with the element frames
 // following the deformed geometry (corotational internal forces, centrifugal forces at the deformed c.g.
-// positions, tension from the deformed geometry) and the tangent K(q) of BeamModel::assemble. The tangent
-// omits the moment part of the geometric stiffness, so convergence is fast-linear rather than quadratic.
+// positions, tension from the deformed geometry) and the tangent K(q) of BeamModel::assemble, which
+// includes the geometric stiffness of the steady shears and moments (symmetrised). The tangent leaves out
+// terms of the order of the axial strain T/EA and the dependence of the tension on the geometry, so
+// convergence is fast-linear (a few iterations) rather than quadratic.
 
 #include <Eigen/Dense>
 #include <string>
