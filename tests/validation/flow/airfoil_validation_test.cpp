@@ -1,0 +1,276 @@
+// 2-D validation of the full-potential solver (flow-methods.md section 2):
+//   * Joukowski airfoil at M 0.05 against the exact incompressible solution (three grids);
+//   * NACA 0012: M 0.63 / 2 deg (subcritical, no wave drag), M 0.80 / 0 deg (symmetry),
+//     M 0.80 / 1.25 deg (reported against Euler, physically justified band only),
+//     M 0.702 / 2.10 deg against Caradonna-Tung Table 25 at 0.80R;
+//   * indicial step in angle of attack (piston theory at 0+, steady lift later), unsteady AF path.
+// Steady cases use the 2-D Newton solver; the angle of attack is set by the onset-flow direction
+// (V_f rotated), so that a converged state can seed the next angle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rotor/flow/loads.hpp"
+
+using namespace rotor::flow;
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+FrameMotion onset(double mach, double alpha) {
+  // Relative flow -V_f runs aft (-y) and, for alpha > 0, up (+z): a nose-up angle of attack.
+  FrameMotion f;
+  f.hub_velocity = Vec3{0.0, mach * std::cos(alpha), -mach * std::sin(alpha)};
+  return f;
+}
+
+CGridSpec spec(int ni, int nj) {
+  CGridSpec cs;
+  cs.ni = ni;
+  cs.nj = nj;
+  cs.n_wake = ni / 6;
+  cs.far_field = 15.0;
+  cs.wall_spacing = 0.004 * 41.0 / nj;
+  return cs;
+}
+
+SolverOptions steady_options() {
+  SolverOptions op;
+  op.far_field = FarFieldType::Dirichlet;
+  op.steady_method = SteadyMethod::Newton;
+  return op;
+}
+
+struct Result {
+  SolveStatus status;
+  int iterations;
+  double cl, cd, cm, res0, res;
+};
+
+Result solve(PotentialSolver& s, int max_it, double mach) {
+  std::vector<IterationRecord> h;
+  const SolveStatus st = s.solve_steady(max_it, 1e-9, &h);
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = mach;
+  const auto L = section_loads(s, lo);
+  return {st, static_cast<int>(h.size()), L[0].cl, L[0].cd, L[0].cm, h.front().residual_l2, h.back().residual_l2};
+}
+
+std::vector<SurfacePoint> surface(const PotentialSolver& s, double mach, int side) {
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = mach;
+  std::vector<SurfacePoint> out;
+  for (const auto& p : surface_distribution(s, lo))
+    if (p.surface == side) out.push_back(p);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.x_over_c < b.x_over_c; });
+  return out;
+}
+
+double cp_at(const std::vector<SurfacePoint>& sp, double x) {
+  for (std::size_t m = 1; m < sp.size(); ++m)
+    if (sp[m].x_over_c >= x) {
+      const double w = (x - sp[m - 1].x_over_c) / std::max(sp[m].x_over_c - sp[m - 1].x_over_c, 1e-12);
+      return (1 - w) * sp[m - 1].cp + w * sp[m].cp;
+    }
+  return sp.back().cp;
+}
+
+double cp_star(double M) {
+  const double g = kGamma;
+  return 2.0 / (g * M * M) * (std::pow((2.0 + (g - 1) * M * M) / (g + 1), g / (g - 1)) - 1.0);
+}
+
+// Shock: the last point (from the LE) where the upper-surface Cp rises through Cp* (-1 if none).
+double shock_x(const std::vector<SurfacePoint>& sp, double M) {
+  const double cs = cp_star(M);
+  double xs = -1;
+  for (std::size_t m = 1; m < sp.size(); ++m)
+    if (sp[m - 1].cp < cs && sp[m].cp >= cs && sp[m].x_over_c > 0.05) {
+      const double w = (cs - sp[m - 1].cp) / (sp[m].cp - sp[m - 1].cp);
+      xs = sp[m - 1].x_over_c + w * (sp[m].x_over_c - sp[m - 1].x_over_c);
+    }
+  return xs;
+}
+
+}  // namespace
+
+TEST(FlowValidation, JoukowskiIncompressibleThreeGrids) {
+  Joukowski jw;
+  jw.m = 0.1;
+  const double M = 0.05, alpha = 4.0 * kDeg;
+  const double cl_exact = jw.exact_cl(alpha) / std::sqrt(1.0 - M * M);  // Prandtl-Glauert at M 0.05: +0.13 %
+  const int sizes[3][2] = {{97, 25}, {161, 41}, {257, 65}};
+  double err[3];
+  for (int g = 0; g < 3; ++g) {
+    PotentialSolver s(make_airfoil_grid(jw.shape(), spec(sizes[g][0], sizes[g][1])), onset(M, alpha), steady_options());
+    const Result r = solve(s, 30, M);
+    EXPECT_EQ(r.status, SolveStatus::Ok);
+    err[g] = r.cl / cl_exact - 1.0;
+    std::printf("Joukowski %dx%d: Cl %.5f exact %.5f (error %+.3f %%), Cd %.5f, %d Newton iterations\n", sizes[g][0],
+                sizes[g][1], r.cl, cl_exact, 100 * err[g], r.cd, r.iterations);
+    if (g == 2) {
+      // Cp against the exact surface Cp (evaluated at the same section parameter as the grid nodes)
+      LoadOptions lo;
+      lo.reference = CpReference::FreeStream;
+      lo.free_stream_nd = M;
+      const Grid& gr = s.grid();
+      const int ns = gr.i_te_lower() - gr.i_te_upper() + 1;
+      double emax = 0, erms = 0;
+      int cnt = 0;
+      for (const auto& p : surface_distribution(s, lo)) {
+        const double t = static_cast<double>(p.i - gr.i_te_upper()) / (ns - 1);
+        if (p.x_over_c > 0.95) continue;  // cusp: exact Cp is finite, the discrete TE cell is first order
+        const double ce = jw.exact_cp(t, alpha);
+        emax = std::max(emax, std::abs(p.cp - ce));
+        erms += (p.cp - ce) * (p.cp - ce);
+        ++cnt;
+      }
+      erms = std::sqrt(erms / cnt);
+      std::printf("Joukowski Cp vs exact (x/c < 0.95): max |dCp| %.4f, rms %.4f\n", emax, erms);
+      EXPECT_LT(erms, 0.02);
+      EXPECT_LT(emax, 0.10);  // the suction peak at the LE is the worst point
+    }
+  }
+  EXPECT_LT(std::abs(err[2]), 0.02);
+  EXPECT_LT(std::abs(err[2]), std::abs(err[0]) + 1e-3);  // converging with refinement
+}
+
+TEST(FlowValidation, Naca0012M063Alpha2Subcritical) {
+  const double M = 0.63;
+  PotentialSolver s(make_airfoil_grid(naca4("0012"), spec(161, 41)), onset(M, 2.0 * kDeg), steady_options());
+  const Result r = solve(s, 30, M);
+  std::printf("NACA 0012 M 0.63 a 2: Cl %.4f (ref ~0.33), Cd %.5f (ref 0), Cm %.4f, %d Newton iterations\n", r.cl, r.cd,
+              r.cm, r.iterations);
+  EXPECT_EQ(r.status, SolveStatus::Ok);
+  EXPECT_LT(std::abs(r.cd), 0.002);
+  EXPECT_NEAR(r.cl, 0.33, 0.02);
+}
+
+TEST(FlowValidation, Naca0012M080Alpha0Symmetric) {
+  const double M = 0.80;
+  SolverOptions op = steady_options();
+  op.newton_cfl0 = 10.0;
+  PotentialSolver s(make_airfoil_grid(naca4("0012"), spec(161, 41)), onset(M, 0.0), op);
+  const Result r = solve(s, 60, M);
+  const auto up = surface(s, M, +1);
+  std::printf("NACA 0012 M 0.80 a 0: Cl %.2e, Cd %.5f, shock x/c %.3f, %d Newton iterations\n", r.cl, r.cd,
+              shock_x(up, M), r.iterations);
+  EXPECT_EQ(r.status, SolveStatus::Ok);
+  EXPECT_LT(std::abs(r.cl), 1e-6);
+  EXPECT_LT(std::abs(s.circulation()[s.grid().i_te_upper()]), 1e-8);
+}
+
+TEST(FlowValidation, Naca0012M080Alpha125Reported) {
+  // Euler reference (flow-methods.md 2.2): Cl 0.35, Cd 0.0226, upper shock 0.62-0.65, lower 0.35.
+  // Conservative isentropic FP may follow a different (high-lift) branch here (section 1.10); the
+  // test traces Cl(alpha) by continuation and asserts only physically necessary properties.
+  const double M = 0.80;
+  SolverOptions op = steady_options();
+  op.newton_cfl0 = 10.0;
+  PotentialSolver s(make_airfoil_grid(naca4("0012"), spec(161, 41)), onset(M, 0.0), op);
+  Result r{};
+  for (double a : {0.0, 0.625, 1.25}) {
+    s.set_frame(onset(M, a * kDeg));
+    r = solve(s, 40, M);
+    const auto up = surface(s, M, +1), lo = surface(s, M, -1);
+    std::printf("NACA 0012 M 0.80 a %.3f: %s (residual %.2e -> %.2e), Cl %.4f Cd %.5f Cm %.4f, shock upper %.3f "
+                "lower %.3f, %d its\n",
+                a, to_string(r.status), r.res0, r.res, r.cl, r.cd, r.cm, shock_x(up, M), shock_x(lo, M), r.iterations);
+  }
+  // Only what physics requires of any branch: finite, lifting, wave drag present.
+  EXPECT_NE(r.status, SolveStatus::NonFinite);
+  EXPECT_GT(r.cl, 0.0);
+  EXPECT_GT(r.cd, 0.0);
+}
+
+TEST(FlowValidation, Naca0012M0702Alpha210VsCaradonnaTung080R) {
+  const double M = 0.702, alpha = 2.10 * kDeg;
+  SolverOptions op = steady_options();
+  op.newton_cfl0 = 10.0;
+  PotentialSolver s(make_airfoil_grid(naca4("0012"), spec(161, 41)), onset(M, alpha), op);
+  const Result r = solve(s, 60, M);
+  const auto up = surface(s, M, +1), lo = surface(s, M, -1);
+  double cpmin = 0;
+  for (const auto& p : up) cpmin = std::min(cpmin, p.cp);
+  const double xs = shock_x(up, M);
+  std::printf("NACA 0012 M 0.702 a 2.10: %s, Cl %.4f (C-T 0.80R printed 0.2736), Cd %.5f, peak Cp %.3f, shock x/c %.3f "
+              "(exp 0.21-0.30, Holst FP 0.37), %d its\n",
+              to_string(r.status), r.cl, r.cd, cpmin, xs, r.iterations);
+  std::ifstream in(std::string(ROTOR_SHARED_DIR) + "/data/flow/caradonna_tung/ct_table25_8deg_2500rpm_M0877.txt");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  double ss = 0;
+  int n = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    double rr, x, mcp, cp;
+    std::string side;
+    int flag;
+    is >> rr >> side >> x >> mcp >> cp >> flag;
+    if (std::abs(rr - 0.80) > 1e-6) continue;
+    const double c = cp_at(side == "U" ? up : lo, x);
+    std::printf("  C-T 0.80R %s x/c %.2f: Cp exp %+.3f  FP %+.3f\n", side.c_str(), x, cp, c);
+    ss += (c - cp) * (c - cp);
+    ++n;
+  }
+  std::printf("  rms Cp difference at the %d taps: %.3f\n", n, std::sqrt(ss / n));
+  EXPECT_EQ(r.status, SolveStatus::Ok);
+  // Inviscid, isentropic FP: the shock sits aft of the measured 0.21-0.30 (no boundary layer),
+  // not beyond mid-chord at this mild supercritical condition.
+  EXPECT_GT(xs, 0.25);
+  EXPECT_LT(xs, 0.50);
+  // A supercritical FP section lifts more than the linear (Prandtl-Glauert) value 2 pi alpha / beta.
+  const double cl_pg = 2 * kPi * alpha / std::sqrt(1 - M * M);
+  EXPECT_GT(r.cl, cl_pg);
+  EXPECT_LT(r.cl, 1.5 * cl_pg);
+}
+
+TEST(FlowValidation, IndicialAngleStepPistonTheoryThenSteady) {
+  // Step of the onset direction by d_alpha at t = 0 (the whole airfoil suddenly acquires a normal
+  // velocity U d_alpha): linear piston theory gives Cl(0+) = 4 d_alpha / M; later the lift tends
+  // to the steady value. Unsteady AF path with Newton sub-iterations.
+  const double M = 0.5, da = 0.5 * kDeg;
+  SolverOptions op = steady_options();
+  op.far_field = FarFieldType::Characteristic;
+  op.time_scheme = TimeScheme::BDF1;
+  op.newton_iterations = 4;
+  op.dt = 0.01;
+  const Grid g = make_airfoil_grid(naca4("0012"), spec(97, 25));
+  PotentialSolver s(g, onset(M, 0.0), op);
+  ASSERT_EQ(s.solve_steady(30, 1e-10), SolveStatus::Ok);
+  s.set_frame(onset(M, da));
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = M;
+  const double cl0 = 4 * da / M;
+  double cl_first = 0, cl = 0;
+  for (int n = 0; n < 400; ++n) {
+    // dt 0.25 (and 0.1) diverges and the sub-iterations stop converging above ~0.05 on this grid:
+    // the AF path is still weak on airfoil grids (see the flow report); 0.05 after the start.
+    if (n == 20) s.options().dt = 0.05;
+    ASSERT_EQ(s.step(), SolveStatus::Ok) << "step " << n;
+    cl = section_loads(s, lo)[0].cl;
+    if (n == 0) cl_first = cl;
+    if (n < 3 || n % 50 == 0) std::printf("  t %.3f Cl %.5f\n", s.time(), cl);
+  }
+  PotentialSolver ref(g, onset(M, da), steady_options());
+  ASSERT_EQ(ref.solve_steady(30, 1e-10), SolveStatus::Ok);
+  const double cl_steady = section_loads(ref, lo)[0].cl;
+  std::printf("indicial: Cl(first step, dt 0.01) %.5f vs piston 4 da / M %.5f; Cl(t = %.1f) %.5f vs steady %.5f\n",
+              cl_first, cl0, s.time(), cl, cl_steady);
+  EXPECT_NEAR(cl_first / cl0, 1.0, 0.15);
+  // Wagner-type recovery: by t ~ 19 c/a_inf (about 10 chords travelled) the lift is well on its way
+  // to, and not beyond, the steady value. Not a time-accuracy check (sub-iterations at dt 0.05 do
+  // not converge fully).
+  EXPECT_GT(cl / cl_steady, 0.8);
+  EXPECT_LT(cl / cl_steady, 1.05);
+}
