@@ -9,7 +9,8 @@ add_library(rotor_structure
   src/modal.cpp
   src/damping.cpp
   src/newmark.cpp
-  src/loads.cpp)
+  src/loads.cpp
+  src/blade_dynamics.cpp)
 add_library(rotor::structure ALIAS rotor_structure)
 target_include_directories(rotor_structure PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
