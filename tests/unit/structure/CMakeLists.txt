@@ -1,5 +1,5 @@
 set(_libs rotor::structure)
-foreach(t element rotating_beam static eigen newmark loads coriolis blade_dynamics)
+foreach(t element rotating_beam static eigen newmark loads coriolis blade_dynamics sections)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cpp)
     rotor_add_gtest(NAME structure_${t}_test LABEL unit SOURCES ${t}_test.cpp LIBS ${_libs} TIMEOUT 120)
   endif()
