@@ -118,9 +118,11 @@ ModalResult modal_analysis(const BeamModel& model, const Eigen::VectorXd& q_full
   const double omega = model.rotor_speed();
   const double shift = std::isnan(options.shift) ? -(1.0 + omega * omega) : options.shift;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  const bool use_dense = options.method == EigenMethod::kDense ||
-                         (options.method == EigenMethod::kAuto && n <= options.dense_limit);
-  if (model.physics().coriolis && omega != 0.0) {
+  const bool gyroscopic = model.physics().coriolis && omega != 0.0;
+  const int limit = gyroscopic ? options.gyroscopic_dense_limit : options.dense_limit;
+  const bool use_dense =
+      options.method == EigenMethod::kDense || (options.method == EigenMethod::kAuto && n <= limit);
+  if (gyroscopic) {
     out.gyroscopic = true;
     const double sigma = -std::sqrt(std::abs(shift));
     const GyroscopicPairs gp =

@@ -29,8 +29,11 @@ enum class EigenMethod { kAuto, kDense, kSparse };
 
 struct ModalOptions {
   int modes = 10;
-  EigenMethod method = EigenMethod::kAuto;  // auto: dense up to dense_limit free DOF, else sparse
+  // Auto: dense up to dense_limit free DOF (symmetric problem) or gyroscopic_dense_limit (the dense
+  // state-space eigenproblem costs O((2n)^3)), sparse above.
+  EigenMethod method = EigenMethod::kAuto;
   int dense_limit = 300;
+  int gyroscopic_dense_limit = 60;
   double shift = std::numeric_limits<double>::quiet_NaN();  // [rad^2/s^2]; NaN: -(1 + Omega^2)
   ShiftInvertBackend backend = ShiftInvertBackend::kCholmodLDLT;
 };
