@@ -45,6 +45,8 @@ EquilibriumResult solve_equilibrium(const BeamModel& model, const Eigen::VectorX
       out.message = "tangent stiffness factorisation failed at iteration " + std::to_string(out.iterations);
       return out;
     }
+    // The rotation DOF hold total rotation vectors and the tangent works on spatial increments; adding
+    // the increment is first-order consistent, which only affects the rate: the residual is exact in q.
     out.q += model.expand(solver.solve(r));
   }
   out.status = Status::kNotConverged;
