@@ -5,18 +5,26 @@ idlc_generate(TARGET rotor_wire_idl FILES "${CMAKE_CURRENT_SOURCE_DIR}/rotor_cou
 add_library(rotor::wire_idl ALIAS rotor_wire_idl)
 
 # Protobuf schemas: case file and checkpoints.
-add_library(rotor_case_proto STATIC)
+add_library(rotor_case_proto SHARED)
 protobuf_generate(TARGET rotor_case_proto LANGUAGE cpp
                   IMPORT_DIRS "${CMAKE_CURRENT_SOURCE_DIR}"
                   PROTOC_OUT_DIR "${CMAKE_CURRENT_BINARY_DIR}"
                   PROTOS "${CMAKE_CURRENT_SOURCE_DIR}/rotor/options.proto"
                          "${CMAKE_CURRENT_SOURCE_DIR}/rotor/case.proto")
-target_include_directories(rotor_case_proto PUBLIC "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(rotor_case_proto PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rotor_case_proto PUBLIC protobuf::libprotobuf)
-set_target_properties(rotor_case_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(rotor_case_proto PROPERTIES EXPORT_NAME case_proto)
 
 # Case-file loading and one-pass validation.
-add_library(rotor_case src/case_file.cpp src/case_validation.cpp src/cli.cpp)
+add_library(rotor_case SHARED src/case_file.cpp src/case_validation.cpp src/cli.cpp)
 add_library(rotor::config ALIAS rotor_case)
-target_include_directories(rotor_case PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_include_directories(rotor_case PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rotor_case PUBLIC rotor_case_proto)
+set_target_properties(rotor_case PROPERTIES EXPORT_NAME config)
+
+install(TARGETS rotor_case_proto rotor_case EXPORT rotor_aeroelastic_targets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/rotor/case.pb.h" "${CMAKE_CURRENT_BINARY_DIR}/rotor/options.pb.h"
+              rotor/case.proto rotor/options.proto DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotor)

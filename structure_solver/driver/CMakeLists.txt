@@ -1,6 +1,6 @@
 # Standalone drivers of the structure solver and its coupling participant. These read the case file
 # (protobuf) and link the coupler; the rotor::structure library itself never does.
-add_library(rotor_structure_driver STATIC blade_from_case.cpp blade_dynamics.cpp structure_io.cpp)
+add_library(rotor_structure_driver STATIC blade_from_case.cpp structure_io.cpp)
 target_include_directories(rotor_structure_driver PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rotor_structure_driver PUBLIC rotor::structure rotor_app_common)
 

@@ -52,7 +52,7 @@ int run(const app::Args& args) {
 
   const auto blade = structure_driver::blade_from_case(*c);
   const auto settings = structure_driver::dynamics_from_case(*c);
-  structure_driver::BladeDynamics dyn(blade, structure_driver::physics_from_case(*c), settings);
+  structure::BladeDynamics dyn(blade, structure_driver::physics_from_case(*c), settings);
   if (dyn.status() != structure::Status::kSuccess) {
     std::cerr << "rotor-beam: " << dyn.message() << '\n';
     return 3;
@@ -67,17 +67,17 @@ int run(const app::Args& args) {
   nodes.precision(17);
   tip << "step,time_s,azimuth_deg,tip_u_m,tip_v_m,tip_w_m,tip_twist_deg,tip_dw_m_s\n";
   nodes << "step,time_s,r_m,u_m,v_m,w_m,rx_rad,ry_rad,rz_rad\n";
-  auto state = dyn.initial_state(structure_driver::zero_loads(blade), 0.0);
-  auto motion = structure_driver::to_message(dyn.motion(state), 0.0);
+  dyn.start_from_static(structure_driver::zero_loads(blade));
+  auto motion = structure_driver::to_message(dyn.motion(), 0.0);
   for (std::int64_t n = 0; n < steps; ++n) {
     // The same time arithmetic as the coordinator's commands: loads at the end of the step.
     const double t_end = static_cast<double>(n) * coupling.dt_s + coupling.dt_s;
     const auto loads = structure_driver::to_sectional(source.at(t_end, motion));
-    if (dyn.step(state, loads) != structure::Status::kSuccess) {
+    if (dyn.step(loads) != structure::Status::kSuccess) {
       std::cerr << "rotor-beam: Newmark step " << n << " diverged (non-finite state)\n";
       return 3;
     }
-    motion = structure_driver::to_message(dyn.motion(state), t_end);
+    motion = structure_driver::to_message(dyn.motion(), t_end);
     const std::size_t k = motion.size() - 1;
     tip << n << ',' << t_end << ',' << std::fmod(coupling.omega_rad_s * t_end * 180 / std::numbers::pi, 360.0) << ','
         << motion.u[k] << ',' << motion.v[k] << ',' << motion.w[k] << ',' << motion.rx[k] * 180 / std::numbers::pi

@@ -6,12 +6,28 @@
 
 namespace rotor::structure_driver {
 
-DynamicsSettings dynamics_from_case(const config::Case& c) {
-  DynamicsSettings d;
+structure::ModeId parse_mode_name(const std::string& name) {
+  using structure::ModeKind;
+  static const std::pair<const char*, ModeKind> kinds[] = {
+      {"flap", ModeKind::kFlap}, {"lag", ModeKind::kLag}, {"torsion", ModeKind::kTorsion}, {"axial", ModeKind::kAxial}};
+  for (const auto& [prefix, kind] : kinds) {
+    const std::string p = prefix;
+    if (name.rfind(p, 0) == 0 && name.size() > p.size()) {
+      const int index = std::atoi(name.c_str() + p.size());
+      if (index >= 1) return {kind, index};
+    }
+  }
+  throw std::invalid_argument("structure.damping mode '" + name + "': use a kind and a number, e.g. flap1 or torsion1");
+}
+
+structure::DynamicsOptions dynamics_from_case(const config::Case& c) {
+  structure::DynamicsOptions d;
   d.dt = app::coupling_settings(c).dt_s;
   const auto& dm = c.structure().damping();
-  d.damping_1 = parse_mode_name(dm.mode_1(), dm.ratio_1());
-  d.damping_2 = parse_mode_name(dm.mode_2(), dm.ratio_2());
+  d.damping_mode_1 = parse_mode_name(dm.mode_1());
+  d.damping_mode_2 = parse_mode_name(dm.mode_2());
+  d.damping_ratio = dm.ratio_1();
+  d.damping_ratio_2 = dm.ratio_2();
   d.newmark.alpha = c.structure().newmark_alpha();
   d.newmark.delta = c.structure().newmark_delta();
   return d;

@@ -1,14 +1,17 @@
 // Conversions between the structure solver's values and the coupling messages and case settings.
 #pragma once
 
-#include "blade_dynamics.hpp"
 #include "rotor/config/case_file.hpp"
 #include "rotor/coupling/messages.hpp"
+#include "rotor/structure/blade_dynamics.hpp"
 
 namespace rotor::structure_driver {
 
+/// "flap1", "lag2", "torsion1", "axial1" -> mode id; throws std::invalid_argument naming the field otherwise.
+structure::ModeId parse_mode_name(const std::string& name);
+
 /// Time step, Newmark parameters and damping targets of the case (coupling step, structure.damping).
-DynamicsSettings dynamics_from_case(const config::Case& c);
+structure::DynamicsOptions dynamics_from_case(const config::Case& c);
 
 structure::SectionalLoads to_sectional(const coupling::BladeLoads& f);
 coupling::BladeMotion to_message(const structure::NodeMotion& m, double time_s);

@@ -18,37 +18,36 @@ std::string checkpoint_file(const std::string& dir, const std::string& name, std
 
 void serve(coupling::Participant& p, const config::Case& c, coupling::Duration timeout, const std::string& out) {
   const auto blade = structure_driver::blade_from_case(c);
-  structure_driver::BladeDynamics dyn(blade, structure_driver::physics_from_case(c),
-                                      structure_driver::dynamics_from_case(c));
+  structure::BladeDynamics dyn(blade, structure_driver::physics_from_case(c), structure_driver::dynamics_from_case(c));
   if (dyn.status() != structure::Status::kSuccess) {
     p.fail("structure model: " + dyn.message());
     throw std::runtime_error("structure model: " + dyn.message());
   }
-  std::cerr << "rotor-structure-node: " << dyn.model().num_elements() << " elements, equilibrium in "
-            << dyn.equilibrium().iterations << " Newton iterations\n";
-  structure::NewmarkState end = dyn.initial_state(structure_driver::zero_loads(blade), 0.0);
-  structure::NewmarkState start = end;  // state at the start of start_step
+  std::cerr << "rotor-structure-node: " << dyn.model().num_elements() << " elements, Rayleigh a0 " << dyn.damping().a0
+            << " 1/s, a1 " << dyn.damping().a1 << " s\n";
+  dyn.start_from_static(structure_driver::zero_loads(blade));
+  structure::NewmarkState start = dyn.state();  // state at the start of start_step
   std::int64_t start_step = 0;
-  p.write(structure_driver::to_message(dyn.motion(end), 0.0));
+  p.write(structure_driver::to_message(dyn.motion(), 0.0));
   p.ready();
   while (auto cmd = p.next_command(timeout)) {
     if (cmd->action == coupling::Action::kSolve) {
       if (cmd->step != start_step) {
-        start = end;
+        start = dyn.state();
         start_step = cmd->step;
       }
       const auto loads = structure_driver::to_sectional(p.read_loads(timeout));
-      end = start;
-      if (dyn.step(end, loads) != structure::Status::kSuccess) {
+      dyn.restore(start);  // a repeated step (implicit coupling) starts again from the same state
+      if (dyn.step(loads) != structure::Status::kSuccess) {
         p.fail("Newmark step diverged (non-finite state)");
         continue;
       }
-      p.write(structure_driver::to_message(dyn.motion(end), cmd->time_s + cmd->dt_s));
+      p.write(structure_driver::to_message(dyn.motion(), cmd->time_s + cmd->dt_s));
     } else if (cmd->action == coupling::Action::kCheckpoint) {
       config::Checkpoint cp;
       cp.set_participant(p.info().name);
       cp.set_step(cmd->step);
-      structure_driver::save_state(end, cp);
+      structure_driver::save_state(dyn.state(), cp);
       app::write_file(checkpoint_file(out, p.info().name, cmd->step), cp.SerializeAsString());
     } else if (cmd->action == coupling::Action::kRestore) {
       config::Checkpoint cp;
@@ -57,7 +56,8 @@ void serve(coupling::Participant& p, const config::Case& c, coupling::Duration t
         p.fail("no readable checkpoint for step " + std::to_string(cmd->step));
         continue;
       }
-      end = start = structure_driver::load_state(cp);
+      dyn.restore(structure_driver::load_state(cp));
+      start = dyn.state();
       start_step = cmd->step;
     }
     p.done();

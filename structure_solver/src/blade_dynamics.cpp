@@ -37,16 +37,20 @@ BladeDynamics::BladeDynamics(BladeDefinition definition, PhysicsOptions physics,
     mo.modes = std::min(12, n - 1);
     const ModalResult modes = modal_analysis(symmetric, q_eq_, mo);
     constexpr double kTwoPi = 2.0 * std::numbers::pi;
-    if (std::isnan(w1)) w1 = kTwoPi * modes.frequency_hz(ModeKind::kFlap, 1);
-    if (std::isnan(w2)) w2 = kTwoPi * modes.frequency_hz(ModeKind::kTorsion, 1);
+    const auto& m1 = options_.damping_mode_1;
+    const auto& m2 = options_.damping_mode_2;
+    if (std::isnan(w1)) w1 = kTwoPi * modes.frequency_hz(m1.kind, m1.index);
+    if (std::isnan(w2)) w2 = kTwoPi * modes.frequency_hz(m2.kind, m2.index);
     if (modes.status != Status::kSuccess || !(w1 > 0.0) || !(w2 > 0.0)) {
-      fail(Status::kNotConverged,
-           "damping fit: flap 1 or torsion 1 not found among the first modes; "
-           "give DynamicsOptions::damping_omega1/2");
+      fail(Status::kNotConverged, std::string("damping fit: ") + to_string(m1.kind) + " " + std::to_string(m1.index) +
+                                      " or " + to_string(m2.kind) + " " + std::to_string(m2.index) +
+                                      " not found among the first 12 modes; choose other damping modes");
       return;
     }
   }
-  damping_ = rayleigh_from_modal(w1, options_.damping_ratio, w2, options_.damping_ratio);
+  const double ratio_2 = std::isnan(options_.damping_ratio_2) ? options_.damping_ratio : options_.damping_ratio_2;
+  if (!(ratio_2 >= 0.0)) throw std::invalid_argument("DynamicsOptions: damping_ratio_2 must be >= 0");
+  damping_ = rayleigh_from_modal(w1, options_.damping_ratio, w2, ratio_2);
   const SparseMatrix c = rayleigh_matrix(damping_, mats_.mass, mats_.stiffness) + mats_.gyroscopic;
   newmark_ = std::make_unique<Newmark>(mats_.mass, c, mats_.stiffness, options_.dt, options_.newmark);
   if (newmark_->status() != Status::kSuccess) fail(newmark_->status(), "Newmark effective stiffness");

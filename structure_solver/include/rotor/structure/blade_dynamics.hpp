@@ -20,16 +20,27 @@
 #include "rotor/structure/beam_model.hpp"
 #include "rotor/structure/damping.hpp"
 #include "rotor/structure/loads.hpp"
+#include "rotor/structure/modal.hpp"
 #include "rotor/structure/newmark.hpp"
 
 namespace rotor::structure {
 
+// A mode by kind and number within its kind, e.g. {kTorsion, 1} for the first torsion mode.
+struct ModeId {
+  ModeKind kind = ModeKind::kFlap;
+  int index = 1;
+};
+
 struct DynamicsOptions {
   double dt = 0.0;              // time step [s], > 0
-  double damping_ratio = 0.01;  // modal damping ratio at the two fit frequencies
-  // Fit frequencies [rad/s]; NaN: first flap and first torsion mode about the equilibrium (model_rotor.md).
+  double damping_ratio = 0.01;  // modal damping ratio at the first fit frequency
+  double damping_ratio_2 = std::numeric_limits<double>::quiet_NaN();  // at the second; NaN: damping_ratio
+  // Fit frequencies [rad/s]; NaN: those of damping_mode_1/2 about the equilibrium (model_rotor.md:
+  // first flap and first torsion).
   double damping_omega1 = std::numeric_limits<double>::quiet_NaN();
   double damping_omega2 = std::numeric_limits<double>::quiet_NaN();
+  ModeId damping_mode_1{ModeKind::kFlap, 1};
+  ModeId damping_mode_2{ModeKind::kTorsion, 1};
   NewmarkParameters newmark;
 };
 
