@@ -1,3 +1,3 @@
 # Google Benchmark programs of the structure solver (not timed tests; run by hand or scripts/bench).
-add_executable(structure_bench structure_bench.cpp)
-target_link_libraries(structure_bench PRIVATE rotor::structure benchmark::benchmark benchmark::benchmark_main)
+add_executable(bench_structure structure_bench.cpp)
+target_link_libraries(bench_structure PRIVATE rotor::structure benchmark::benchmark benchmark::benchmark_main)
