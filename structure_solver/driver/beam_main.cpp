@@ -82,6 +82,9 @@ int run(const app::Args& args) {
     tip << n << ',' << t_end << ',' << std::fmod(coupling.omega_rad_s * t_end * 180 / std::numbers::pi, 360.0) << ','
         << motion.u[k] << ',' << motion.v[k] << ',' << motion.w[k] << ',' << motion.rx[k] * 180 / std::numbers::pi
         << ',' << motion.dw[k] << '\n';
+    if ((n + 1) % coupling.steps_per_revolution == 0)
+      std::cerr << "rotor-beam: revolution " << (n + 1) / coupling.steps_per_revolution << " of " << revolutions
+                << ", tip w " << motion.w[k] << " m, twist " << motion.rx[k] * 180 / std::numbers::pi << " deg\n";
     for (std::size_t i = 0; i < motion.size(); ++i)
       nodes << n << ',' << t_end << ',' << motion.r_m[i] << ',' << motion.u[i] << ',' << motion.v[i] << ','
             << motion.w[i] << ',' << motion.rx[i] << ',' << motion.ry[i] << ',' << motion.rz[i] << '\n';

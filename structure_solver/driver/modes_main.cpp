@@ -107,6 +107,8 @@ int run(const app::Args& args) {
   auto o = overrides(args);
   const fs::path out = args.get("--out", "runs/" + c->name() + "-modes");
   fs::create_directories(out);
+  app::write_file((out / "case.pbtxt").string(), config::to_text(*c));
+  app::write_file((out / "version.txt").string(), app::version_string() + "\n");
   std::vector<Measured> measured;
   if (c->structure().has_measured_frequencies()) measured = read_measured(c->structure().measured_frequencies());
 
