@@ -10,26 +10,14 @@
 #include "rotor/structure/equilibrium.hpp"
 #include "rotor/structure/modal.hpp"
 #include "rotor/structure/newmark.hpp"
+#include "../../unit/structure/test_support.hpp"
 
 namespace rs = rotor::structure;
 
 namespace {
 
 rs::BladeDefinition mr1(int elements, double rpm) {
-  rs::SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = 1.0e8;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  rs::BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = rs::SectionTable::uniform(p);
-  d.elements = elements;
-  d.rotor_speed = rpm * std::numbers::pi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(rpm, elements);
   d.collective = 5.0 * std::numbers::pi / 180.0;
   return d;
 }

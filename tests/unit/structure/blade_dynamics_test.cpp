@@ -9,6 +9,7 @@
 
 #include "rotor/structure/equilibrium.hpp"
 #include "rotor/structure/modal.hpp"
+#include "test_support.hpp"
 
 namespace rotor::structure {
 namespace {
@@ -16,20 +17,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 BladeDefinition mr1() {
-  SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = 1.0e8;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = SectionTable::uniform(p);
-  d.elements = 8;
-  d.rotor_speed = 1000.0 * kPi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(1000.0, 8);
   d.collective = 5.0 * kPi / 180.0;
   return d;
 }

@@ -13,20 +13,8 @@ namespace rotor::structure {
 namespace {
 
 BladeDefinition mr1(double ea, double precone = 0.0) {
-  SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = ea;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = SectionTable::uniform(p);
-  d.elements = 20;
-  d.rotor_speed = 1000.0 * std::numbers::pi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(1000.0, 20);
+  d.sections.sections[0].ea = ea;
   d.precone = precone;
   return d;
 }

@@ -13,20 +13,7 @@ namespace rotor::structure {
 namespace {
 
 BladeDefinition mr1_like(double rpm, int elements) {
-  SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = 1.0e8;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = SectionTable::uniform(p);
-  d.elements = elements;
-  d.rotor_speed = rpm * std::numbers::pi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(rpm, elements);
   d.collective = 0.1;  // couples flap and lag, so the test is not on decoupled blocks
   return d;
 }

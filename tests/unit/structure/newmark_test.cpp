@@ -88,20 +88,7 @@ TEST(Newmark, RejectsBadInput) {
 
 // The MR-1 like beam at its operating speed.
 BladeDefinition mr1(int elements) {
-  SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = 1.0e8;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = SectionTable::uniform(p);
-  d.elements = elements;
-  d.rotor_speed = 1000.0 * kPi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(1000.0, elements);
   return d;
 }
 

@@ -33,6 +33,25 @@ inline BladeDefinition unit_blade(double delta, double lambda, int elements, dou
   return d;
 }
 
+// The MR-1 equivalent uniform blade of model_rotor.md: clamped at e = 0.2611 m, R = 2.437 m, no pitch.
+inline BladeDefinition mr1_blade(double rpm, int elements) {
+  SectionProperties p;
+  p.mass = 2.0;
+  p.ei_flap = 3887.0;
+  p.ei_lag = 82620.0;
+  p.gj = 827.5;
+  p.ea = 1.0e8;
+  p.km1 = 0.00665;
+  p.km2 = 0.0532;
+  BladeDefinition d;
+  d.root_radius = 0.2611;
+  d.tip_radius = 2.437;
+  d.sections = SectionTable::uniform(p);
+  d.elements = elements;
+  d.rotor_speed = rpm * 3.141592653589793 / 30.0;
+  return d;
+}
+
 inline PhysicsOptions no_coriolis() {
   PhysicsOptions o;
   o.coriolis = false;

@@ -19,20 +19,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 BladeDefinition mr1(double rpm) {
-  SectionProperties p;
-  p.mass = 2.0;
-  p.ei_flap = 3887.0;
-  p.ei_lag = 82620.0;
-  p.gj = 827.5;
-  p.ea = 1.0e8;
-  p.km1 = 0.00665;
-  p.km2 = 0.0532;
-  BladeDefinition d;
-  d.root_radius = 0.2611;
-  d.tip_radius = 2.437;
-  d.sections = SectionTable::uniform(p);
-  d.elements = 40;
-  d.rotor_speed = rpm * std::numbers::pi / 30.0;
+  auto d = rotor::structure::test::mr1_blade(rpm, 40);
   return d;
 }
 
