@@ -78,31 +78,53 @@ struct Wire<StepCommand> {
   }
 };
 
+// The sectional channels, as X-macros: the C++ and the generated C types name them alike.
+#define ROTOR_LOAD_CHANNELS(X) X(r_m) X(fx) X(fy) X(fz) X(mx) X(my) X(mz)
+#define ROTOR_MOTION_CHANNELS(X) \
+  X(r_m) X(u) X(v) X(w) X(rx) X(ry) X(rz) X(du) X(dv) X(dw) X(drx) X(dry) X(drz)
+#define ROTOR_TO_C(f) c.f = seq(m.f);
+#define ROTOR_FROM_C(f) m.f = vec(c.f);
+
+// Header fields common to loads and motion.
+template <class C, class M>
+C sectional_to_c(const M& m) {
+  C c{};
+  c.run_id = str(m.run_id);
+  c.blade = m.blade;
+  c.schema_version = m.schema_version;
+  c.origin = str(m.origin);
+  c.step = m.step;
+  c.iteration = m.iteration;
+  c.time_s = m.time_s;
+  return c;
+}
+
+template <class M, class C>
+M sectional_from_c(const C& c) {
+  M m;
+  m.run_id = str(c.run_id);
+  m.blade = c.blade;
+  m.schema_version = c.schema_version;
+  m.origin = str(c.origin);
+  m.step = c.step;
+  m.iteration = c.iteration;
+  m.time_s = c.time_s;
+  return m;
+}
+
 template <>
 struct Wire<BladeLoads> {
   using C = rotor_wire_BladeLoads;
   static constexpr Topic topic = Topic::kLoads;
   static const dds_topic_descriptor_t* desc() { return &rotor_wire_BladeLoads_desc; }
   static C to_c(const BladeLoads& m) {
-    return {str(m.run_id), m.blade,      m.schema_version, str(m.origin), m.step,      m.iteration, m.time_s,
-            seq(m.r_m),    seq(m.fx),    seq(m.fy),        seq(m.fz),     seq(m.mx),   seq(m.my),   seq(m.mz)};
+    C c = sectional_to_c<C>(m);
+    ROTOR_LOAD_CHANNELS(ROTOR_TO_C)
+    return c;
   }
   static BladeLoads from_c(const C& c) {
-    BladeLoads m;
-    m.run_id = str(c.run_id);
-    m.blade = c.blade;
-    m.schema_version = c.schema_version;
-    m.origin = str(c.origin);
-    m.step = c.step;
-    m.iteration = c.iteration;
-    m.time_s = c.time_s;
-    m.r_m = vec(c.r_m);
-    m.fx = vec(c.fx);
-    m.fy = vec(c.fy);
-    m.fz = vec(c.fz);
-    m.mx = vec(c.mx);
-    m.my = vec(c.my);
-    m.mz = vec(c.mz);
+    auto m = sectional_from_c<BladeLoads>(c);
+    ROTOR_LOAD_CHANNELS(ROTOR_FROM_C)
     return m;
   }
 };
@@ -113,32 +135,13 @@ struct Wire<BladeMotion> {
   static constexpr Topic topic = Topic::kMotion;
   static const dds_topic_descriptor_t* desc() { return &rotor_wire_BladeMotion_desc; }
   static C to_c(const BladeMotion& m) {
-    return {str(m.run_id), m.blade,     m.schema_version, str(m.origin), m.step,     m.iteration, m.time_s,
-            seq(m.r_m),    seq(m.u),    seq(m.v),         seq(m.w),      seq(m.rx),  seq(m.ry),   seq(m.rz),
-            seq(m.du),     seq(m.dv),   seq(m.dw),        seq(m.drx),    seq(m.dry), seq(m.drz)};
+    C c = sectional_to_c<C>(m);
+    ROTOR_MOTION_CHANNELS(ROTOR_TO_C)
+    return c;
   }
   static BladeMotion from_c(const C& c) {
-    BladeMotion m;
-    m.run_id = str(c.run_id);
-    m.blade = c.blade;
-    m.schema_version = c.schema_version;
-    m.origin = str(c.origin);
-    m.step = c.step;
-    m.iteration = c.iteration;
-    m.time_s = c.time_s;
-    m.r_m = vec(c.r_m);
-    m.u = vec(c.u);
-    m.v = vec(c.v);
-    m.w = vec(c.w);
-    m.rx = vec(c.rx);
-    m.ry = vec(c.ry);
-    m.rz = vec(c.rz);
-    m.du = vec(c.du);
-    m.dv = vec(c.dv);
-    m.dw = vec(c.dw);
-    m.drx = vec(c.drx);
-    m.dry = vec(c.dry);
-    m.drz = vec(c.drz);
+    auto m = sectional_from_c<BladeMotion>(c);
+    ROTOR_MOTION_CHANNELS(ROTOR_FROM_C)
     return m;
   }
 };
