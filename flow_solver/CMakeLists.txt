@@ -3,7 +3,8 @@ add_library(rotor_flow
   src/grid.cpp
   src/potential_solver.cpp
   src/loads.cpp
-  src/steady_newton.cpp)
+  src/steady_newton.cpp
+  src/anderson.cpp)
 add_library(rotor::flow ALIAS rotor_flow)
 target_include_directories(rotor_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(rotor_flow PUBLIC cxx_std_20)

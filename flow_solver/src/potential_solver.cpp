@@ -1,5 +1,7 @@
 #include "rotor/flow/potential_solver.hpp"
 
+#include "rotor/flow/anderson.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -365,6 +367,21 @@ double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool stead
   return fb + (ct * ps + cn * pc) / (ct + cn);
 }
 
+// Sensitivity d(far_field_value)/d(Phi_c) of the boundary value to its inward neighbour.
+double PotentialSolver::far_field_weight(std::size_t b, std::size_t c, bool steady) const {
+  if (opt_.far_field == FarFieldType::Dirichlet) return 0.0;
+  const Grid& g = g_;
+  Vec3 nvec = g.x[b] - g.x[c];
+  const double dn = norm(nvec);
+  nvec *= 1.0 / dn;
+  const double qn = dot(relative_velocity(b), nvec);
+  const double a = std::sqrt(std::max(a2_[b], 1e-12));
+  if (qn <= -a) return 0.0;
+  if (steady) return (opt_.steady_method == SteadyMethod::Newton && qn < 0) ? 0.0 : 1.0;
+  const double ct = 1.0 / dtau_eff_, cn = (qn + a) / dn;
+  return cn / (ct + cn);
+}
+
 std::vector<std::pair<std::size_t, std::size_t>> PotentialSolver::far_field_pairs() const {
   const Grid& g = g_;
   std::vector<std::pair<std::size_t, std::size_t>> out;
@@ -520,9 +537,21 @@ double PotentialSolver::evaluate_residual(bool steady, IterationRecord& rec) {
   return rec.residual_l2;
 }
 
-void PotentialSolver::factor_and_solve(double dtau) {
+void PotentialSolver::factor_and_solve(double dtau, bool steady) {
   const Grid& g = g_;
   const double dt2 = dtau * dtau;
+  // Far-field rows are implicit in the sweep of their own direction: delta_b - w delta_c = defect_b
+  // (w = sensitivity of the characteristic value to the inward neighbour). Lagging them (Dirichlet
+  // in the sweep, reset afterwards) made the row next to the outer boundary the worst residual and
+  // stalled the sub-iterations at rotor time steps.
+  std::vector<double> bw(g.size(), 0.0), bdef(g.size(), 0.0);
+  std::vector<char> isb(g.size(), 0);
+  if (opt_.far_field != FarFieldType::Fixed)
+    for (const auto& [b, c] : far_field_pairs()) {
+      isb[b] = 1;
+      bw[b] = far_field_weight(b, c, steady);
+      bdef[b] = far_field_value(b, c, steady) - phi_[b];
+    }
   // right-hand side
   for (std::size_t n = 0; n < g.size(); ++n) rhs_[n] = 0.0;
   for (int k = 0; k < g.nk; ++k)
@@ -550,7 +579,17 @@ void PotentialSolver::factor_and_solve(double dtau) {
             else { i = l1; j = l2; k = m; }
             const std::size_t n = g.idx(i, j, k);
             R[m] = rhs_[n];
-            if (!solved(i, j, k)) { A[m] = 0; B[m] = 1; C[m] = 0; continue; }
+            if (!solved(i, j, k)) {
+              A[m] = 0; B[m] = 1; C[m] = 0;
+              // boundary row of this line direction: the inward neighbour is the next/previous node
+              const bool end_lo = d == 0 && i == 0;
+              const bool end_hi = (d == 0 && i == g.ni - 1) || (d == 1 && j == g.nj - 1 && i > 0 && i < g.ni - 1);
+              if (isb[n] && (end_lo || end_hi) && len > 1) {
+                R[m] = bdef[n];
+                if (end_lo) C[m] = -bw[n]; else A[m] = -bw[n];
+              }
+              continue;
+            }
             const std::size_t w = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
             const double sc = dt2 * a2_[n] / (rho_[n] * vol_[n]);
             double cm = sc * rt_[d][w] * add[w], cp = sc * rt_[d][n] * add[n];
@@ -575,6 +614,13 @@ void PotentialSolver::factor_and_solve(double dtau) {
     }
   }
   for (std::size_t n = 0; n < g.size(); ++n) dphi_[n] = rhs_[n];
+}
+
+void PotentialSolver::project(bool steady) {
+  apply_boundary_conditions(steady);
+  update_circulation(steady);
+  enforce_cut_jumps();
+  update_ghost_phi();
 }
 
 SolveStatus PotentialSolver::check_and_restore(const std::vector<double>& backup, double res0, double res) {
@@ -613,7 +659,7 @@ SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, 
                             ? opt_.steady_dt_max
                             : opt_.steady_dt_min * std::pow(opt_.steady_dt_max / opt_.steady_dt_min,
                                                             static_cast<double>(m) / (opt_.steady_cycle - 1));
-    factor_and_solve(dtau);
+    factor_and_solve(dtau, true);
     double dmax = 0;
     for (int k = 0; k < g_.nk; ++k)
       for (int j = 0; j < g_.nj; ++j)
@@ -674,7 +720,20 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
   const std::vector<double> backup = phi_;
   double res0 = -1;
   SolveStatus status = SolveStatus::Ok;
-  for (int p = 0; p < opt_.newton_iterations; ++p) {
+  // Sub-iterations: the AF sweep followed by the boundary/cut/Kutta projection is a fixed-point map
+  // x -> G(x). Plain iteration x <- G(x) stalls or diverges at rotor time steps on stretched airfoil
+  // grids (explicit Gamma, lagged cut partner and explicit cross terms are modes with |amplification|
+  // near or above 1). Anderson acceleration (type II, depth m) mixes the last m iterates; for a linear
+  // map it is equivalent to GMRES on (I - G') with the AF operator as preconditioner, which treats
+  // the Gamma and cut coupling implicitly in the Krylov sense.
+  AndersonMixer aa(opt_.anderson_depth);
+  const bool use_newton = dims_ == 2 && opt_.step_method == StepMethod::Newton;
+  bool not_converged = false;
+  if (use_newton) {
+    status = newton_solve(false, opt_.newton_iterations, opt_.newton_drop, history);
+    if (status == SolveStatus::NotConverged) { not_converged = true; status = SolveStatus::Ok; }
+  }
+  for (int p = 0; !use_newton && p < opt_.newton_iterations; ++p) {
     IterationRecord rec;
     rec.step = nstep_ + 1;
     rec.iteration = p;
@@ -683,7 +742,8 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     const SolveStatus st = check_and_restore(backup, res0, r);
     if (st != SolveStatus::Ok) { status = st; break; }
     if (p > 0 && r <= opt_.newton_drop * res0) { if (history) history->push_back(rec); break; }
-    factor_and_solve(dtau_eff_);
+    const std::vector<double> x = phi_;
+    factor_and_solve(dtau_eff_, false);
     double dmax = 0;
     for (int k = 0; k < g_.nk; ++k)
       for (int j = 0; j < g_.nj; ++j)
@@ -695,12 +755,13 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
           }
     rec.dphi_max = dmax;
     if (history) history->push_back(rec);
-    apply_boundary_conditions(false);
-    update_circulation(false);
-    enforce_cut_jumps();
-    update_ghost_phi();
+    project(false);
+    if (aa.depth() > 0) {
+      aa.mix(x, phi_);
+      project(false);
+    }
   }
-  if (status == SolveStatus::Ok) {
+  if (status == SolveStatus::Ok && !use_newton) {
     IterationRecord rec;
     const double r = evaluate_residual(false, rec);
     status = check_and_restore(backup, res0, r);
@@ -722,7 +783,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
   have_nm1_ = true;
   time_ += dt;
   ++nstep_;
-  return SolveStatus::Ok;
+  return not_converged ? SolveStatus::NotConverged : SolveStatus::Ok;
 }
 
 }  // namespace rotor::flow

@@ -25,6 +25,16 @@
 
 namespace rotor::flow {
 
+// Colouring and factorised Jacobian kept between calls: an implicit time step re-uses the LU of an
+// earlier step (modified Newton) while it contracts well, and rebuilds it when it does not.
+struct PotentialSolver::NewtonCache {
+  int ni = 0, nj = 0, ncol = 0;
+  std::vector<std::vector<int>> members, col_rows;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  bool valid = false;  // lu holds an unsteady Jacobian for time step dt
+  double dt = 0.0;
+};
+
 namespace {
 double l2(const std::vector<double>& v) {
   double s = 0;
@@ -34,16 +44,23 @@ double l2(const std::vector<double>& v) {
 }  // namespace
 
 // F(Phi, Gamma) for the current phi_ (real nodes) and the given Gamma. Row r = j * ni + i, then Gamma.
-void PotentialSolver::newton_system(double gamma, std::vector<double>& F) {
+void PotentialSolver::newton_system(double gamma, std::vector<double>& F, bool steady) {
   const Grid& g = g_;
   const int ni = g.ni, nj = g.nj;
   const bool lifting = g.n_wake > 0;
   const int iu = g.i_te_upper(), il = g.i_te_lower();
-  if (lifting)
-    for (int i = 0; i <= iu; ++i) gamma_[g.sidx(i, 0)] = gamma;
+  if (lifting) {
+    gamma_[g.sidx(iu, 0)] = gamma;
+    for (int i = iu - 1; i >= 0; --i) {
+      // steady: constant along the cut; unsteady: implicit upwind convection (frozen speed) from the
+      // Kutta value at the TE, the same discretisation as update_circulation
+      const std::size_t si = g.sidx(i, 0);
+      gamma_[si] = steady ? gamma : gamma_src_[si] + gamma_w_[si] * gamma_[si + 1];
+    }
+  }
   update_ghost_phi();
   IterationRecord rec;
-  evaluate_residual(true, rec);
+  evaluate_residual(steady, rec);
   F.assign(static_cast<std::size_t>(ni) * nj + (lifting ? 1 : 0), 0.0);
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {
@@ -68,7 +85,7 @@ void PotentialSolver::newton_system(double gamma, std::vector<double>& F) {
       if (g.jmin[g.sidx(i, 0)] == JminType::Fixed) F[i] = phi_[g.idx(i, 0, 0)] - held_[g.idx(i, 0, 0)];
     for (const auto& [b, c] : far_field_pairs()) {
       const int i = static_cast<int>(b % ni), j = static_cast<int>(b / ni) - 1;
-      F[static_cast<std::size_t>(j) * ni + i] = phi_[b] - far_field_value(b, c, true);
+      F[static_cast<std::size_t>(j) * ni + i] = phi_[b] - far_field_value(b, c, steady);
     }
   }
   if (lifting) F.back() = gamma - (phi_[g.idx(iu, 0, 0)] - phi_[g.idx(il, 0, 0)]);
@@ -76,6 +93,16 @@ void PotentialSolver::newton_system(double gamma, std::vector<double>& F) {
 
 SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tolerance,
                                                  std::vector<IterationRecord>* history) {
+  return newton_solve(true, max_iterations, tolerance, history);
+}
+
+// Newton on the discrete equations of one implicit time step (2-D). The time term gives the mass rows
+// diagonal dominance, so no pseudo-transient shift is used; the circulation at the TE is an unknown
+// with the Kutta row, the wake circulation follows from it by implicit upwind convection with the
+// convection speed frozen at the start of the step. Converges quadratically at any time step, so the
+// step size is limited by accuracy only.
+SolveStatus PotentialSolver::newton_solve(bool steady, int max_iterations, double tolerance,
+                                          std::vector<IterationRecord>* history) {
   const Grid& g = g_;
   const int ni = g.ni, nj = g.nj;
   const bool lifting = g.n_wake > 0;
@@ -84,6 +111,24 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
   const std::vector<double> backup = phi_;
   held_ = phi_;
   double gamma = lifting ? phi_[g.idx(iu, 0, 0)] - phi_[g.idx(il, 0, 0)] : 0.0;
+  if (!steady && lifting) {
+    // frozen convection weights of the wake circulation: G_i = src_i + w_i G_{i+1}
+    gamma_src_.assign(gamma_.size(), 0.0);
+    gamma_w_.assign(gamma_.size(), 0.0);
+    const bool bdf2 = opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
+    const double ct = 1.0 / dtau_eff_;
+    for (int i = iu - 1; i >= 0; --i) {
+      const std::size_t si = g.sidx(i, 0);
+      const std::size_t nu_ = g.idx(i, 0, 0), nl = g.idx(g.partner[i], 0, 0);
+      const Vec3 es = g.x[g.idx(i, 0, 0)] - g.x[g.idx(i + 1, 0, 0)];
+      const double ds = norm(es);
+      const Vec3 qm = 0.5 * (relative_velocity(nu_) - g.xdot[nu_] + relative_velocity(nl) - g.xdot[nl]);
+      const double ub = std::max(0.0, dot(qm, es) / ds);
+      const double gs = bdf2 ? (4.0 * gamma_n_[si] - gamma_nm1_[si]) / 3.0 : gamma_n_[si];
+      gamma_src_[si] = ct * gs / (ct + ub / ds);
+      gamma_w_[si] = (ub / ds) / (ct + ub / ds);
+    }
+  }
 
   // Conservative dependency stencil: rows influenced by the unknown at (i, j).
   constexpr int rx = 3, ry = 3;
@@ -99,9 +144,14 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
     }
     if (lifting && j == 0 && (i == iu || i == il)) rows.push_back(static_cast<int>(nphi));
   };
+  if (!ncache_ || ncache_->ni != ni || ncache_->nj != nj) {
+    ncache_ = std::make_shared<NewtonCache>();
+    ncache_->ni = ni;
+    ncache_->nj = nj;
   // Distance-2 colouring (greedy): columns sharing a row get different colours.
   std::vector<std::vector<int>> row_cols(nu);
-  std::vector<std::vector<int>> col_rows(nphi);
+  std::vector<std::vector<int>>& col_rows = ncache_->col_rows;
+  col_rows.assign(nphi, {});
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) {
       const int c = j * ni + i;
@@ -127,12 +177,20 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
       ncol = std::max(ncol, k + 1);
     }
   }
-  std::vector<std::vector<int>> members(ncol);
-  for (std::size_t c = 0; c < nphi; ++c) members[colour[c]].push_back(static_cast<int>(c));
+  ncache_->members.assign(ncol, {});
+  for (std::size_t c = 0; c < nphi; ++c) ncache_->members[colour[c]].push_back(static_cast<int>(c));
+  ncache_->ncol = ncol;
+  }
+  const std::vector<std::vector<int>>& members = ncache_->members;
+  const std::vector<std::vector<int>>& col_rows = ncache_->col_rows;
+  const int ncol = ncache_->ncol;
+  auto& lu = ncache_->lu;
+  bool need_jac = steady || !ncache_->valid || ncache_->dt != dtau_eff_;
+  if (steady) ncache_->valid = false;
 
   auto node_of = [&](int c) { return g.idx(c % ni, c / ni, 0); };
   std::vector<double> F, Ft, dx(nu);
-  newton_system(gamma, F);
+  newton_system(gamma, F, steady);
   // Row-norm over the mass rows reported as residual_l2 (same scaling as the AF path).
   auto mass_norm = [&](const std::vector<double>& f) {
     double s = 0;
@@ -144,8 +202,7 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
   };
   double fn = l2(F);
   const double r0 = std::max(mass_norm(F), 1e-300), f0 = std::max(fn, 1e-300);
-  double cfl = opt_.newton_cfl0;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  double cfl = steady ? opt_.newton_cfl0 : INFINITY;
   std::vector<Eigen::Triplet<double>> trip;
   SolveStatus status = SolveStatus::NotConverged;
   for (int it = 0; it <= max_iterations; ++it) {
@@ -167,9 +224,12 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
       break;
     }
     if (it == max_iterations) { if (history) history->push_back(rec); break; }
+    const std::vector<double> phi0 = phi_;
+    if (steady) need_jac = true;
+    const bool fresh = need_jac;
+    if (need_jac) {
     // Jacobian by coloured finite differences.
     trip.clear();
-    const std::vector<double> phi0 = phi_;
     for (int k = 0; k < ncol; ++k) {
       double eps = 0;
       for (int c : members[k]) {
@@ -179,7 +239,7 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
         eps = e;
       }
       (void)eps;
-      newton_system(gamma, Ft);
+      newton_system(gamma, Ft, steady);
       for (int c : members[k]) {
         const std::size_t n = node_of(c);
         const double e = phi_[n] - phi0[n];
@@ -192,7 +252,7 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
     }
     if (lifting) {
       const double e = 1e-7 * std::max(1.0, std::abs(gamma));
-      newton_system(gamma + e, Ft);
+      newton_system(gamma + e, Ft, steady);
       for (std::size_t r = 0; r < nu; ++r) {
         const double v = (Ft[r] - F[r]) / e;
         if (v != 0.0) trip.emplace_back(static_cast<int>(r), static_cast<int>(nphi), v);
@@ -213,7 +273,11 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
     J.setFromTriplets(trip.begin(), trip.end());
     J.makeCompressed();
     lu.compute(J);
-    if (lu.info() != Eigen::Success) { status = SolveStatus::Diverged; break; }
+    if (lu.info() != Eigen::Success) { status = SolveStatus::Diverged; ncache_->valid = false; break; }
+    ncache_->valid = !steady;
+    ncache_->dt = dtau_eff_;
+    need_jac = false;
+    }
     Eigen::VectorXd rhs(static_cast<int>(nu));
     for (std::size_t r = 0; r < nu; ++r) rhs[static_cast<int>(r)] = -F[r];
     const Eigen::VectorXd d = lu.solve(rhs);
@@ -223,7 +287,7 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
     for (int ls = 0; ls < 6; ++ls) {
       for (std::size_t c = 0; c < nphi; ++c) phi_[node_of(static_cast<int>(c))] = phi0[node_of(static_cast<int>(c))] + lam * d[static_cast<int>(c)];
       const double gnew = lifting ? gamma + lam * d[static_cast<int>(nphi)] : 0.0;
-      newton_system(gnew, Ft);
+      newton_system(gnew, Ft, steady);
       fnew = l2(Ft);
       if (std::isfinite(fnew) && fnew < fn * (1.0 - 1e-4 * lam)) {
         gamma = gnew;
@@ -236,10 +300,17 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
     for (std::size_t c = 0; c < nphi; ++c) dmax = std::max(dmax, std::abs(lam * d[static_cast<int>(c)]));
     rec.dphi_max = accepted ? dmax : 0.0;
     if (history) history->push_back(rec);
+    if (!accepted && !fresh) {
+      // stale Jacobian of an earlier step: rebuild it and retry
+      phi_ = phi0;
+      newton_system(gamma, F, steady);
+      need_jac = true;
+      continue;
+    }
     if (!accepted) {
       // restore and continue with a smaller pseudo-time step
       phi_ = phi0;
-      newton_system(gamma, F);
+      newton_system(gamma, F, steady);
       cfl = std::isfinite(cfl) ? cfl * 0.1 : 10.0;
       // No descent even with a small pseudo step: stagnation (round-off level or a non-smooth
       // switch). Keep the state; the caller sees NotConverged with the residual reached.
@@ -247,6 +318,7 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
       continue;
     }
     const double ratio = fn / fnew;
+    if (!steady && ratio < 10.0) need_jac = true;  // poor contraction: the kept Jacobian is too old
     F.swap(Ft);
     fn = fnew;
     cfl = std::min(cfl * std::max(1.0, ratio), 1e12);
@@ -254,11 +326,11 @@ SolveStatus PotentialSolver::solve_steady_newton(int max_iterations, double tole
   }
   if (status == SolveStatus::NonFinite || status == SolveStatus::Diverged) {
     phi_ = backup;
-    refresh();
+    if (steady) refresh(); else update_ghost_phi();
     return status;
   }
-  newton_system(gamma, F);  // leaves ghosts, density, residual consistent with the final state
-  finish_steady();
+  newton_system(gamma, F, steady);  // leaves ghosts, density, residual consistent with the final state
+  if (steady) finish_steady();
   return status;
 }
 

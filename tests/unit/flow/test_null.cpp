@@ -7,13 +7,16 @@
 
 using namespace rotor::flow;
 
-TEST(FlowNull, MovingRotatingDeformingGridKeepsPhiZero) {
+class FlowNullMethod : public ::testing::TestWithParam<StepMethod> {};
+
+TEST_P(FlowNullMethod, MovingRotatingDeformingGridKeepsPhiZero) {
   const int n = 25;
   const Grid g0 = make_sector_grid(n, n, 1.0, 3.0, 0.0, 1.5, 1.0);
   SolverOptions op;
   op.far_field = FarFieldType::Fixed;
   op.dt = 0.05;
   op.newton_iterations = 3;
+  op.step_method = GetParam();
   FrameMotion fr;
   fr.hub_velocity = Vec3{0.0, 0.6, -0.1};
   fr.omega = 0.2;  // rotation about +z: V_f = Omega z x r varies over the (y, z) plane
@@ -42,6 +45,9 @@ TEST(FlowNull, MovingRotatingDeformingGridKeepsPhiZero) {
   EXPECT_LT(phimax, 1e-13);
   EXPECT_LT(rhodev, 1e-13);
 }
+
+INSTANTIATE_TEST_SUITE_P(FlowNull, FlowNullMethod, ::testing::Values(StepMethod::Newton, StepMethod::AF),
+                         [](const auto& info) { return info.param == StepMethod::Newton ? "Newton" : "AF"; });
 
 TEST(FlowNull, NonFiniteInputIsReportedNotThrown) {
   const Grid g = make_sector_grid(9, 9, 1.0, 2.0, 0.0, 1.0, 0.5);

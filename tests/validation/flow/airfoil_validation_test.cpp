@@ -237,12 +237,15 @@ TEST(FlowValidation, Naca0012M0702Alpha210VsCaradonnaTung080R) {
 TEST(FlowValidation, IndicialAngleStepPistonTheoryThenSteady) {
   // Step of the onset direction by d_alpha at t = 0 (the whole airfoil suddenly acquires a normal
   // velocity U d_alpha): linear piston theory gives Cl(0+) = 4 d_alpha / M; later the lift tends
-  // to the steady value. Unsteady AF path with Newton sub-iterations.
+  // to the steady value. Implicit time steps solved by Newton (StepMethod::Newton, 2-D): a first
+  // step of 0.01 resolves the piston phase, then 0.25 c/a_inf (the rotor step size of
+  // flow-methods.md 1.5); every step must converge (||N|| down by 1e-6 in <= 4 iterations).
   const double M = 0.5, da = 0.5 * kDeg;
   SolverOptions op = steady_options();
   op.far_field = FarFieldType::Characteristic;
-  op.time_scheme = TimeScheme::BDF1;
+  op.time_scheme = TimeScheme::BDF2;
   op.newton_iterations = 4;
+  op.newton_drop = 1e-6;
   op.dt = 0.01;
   const Grid g = make_airfoil_grid(naca4("0012"), spec(97, 25));
   PotentialSolver s(g, onset(M, 0.0), op);
@@ -252,25 +255,94 @@ TEST(FlowValidation, IndicialAngleStepPistonTheoryThenSteady) {
   lo.reference = CpReference::FreeStream;
   lo.free_stream_nd = M;
   const double cl0 = 4 * da / M;
-  double cl_first = 0, cl = 0;
-  for (int n = 0; n < 400; ++n) {
-    // dt 0.25 (and 0.1) diverges and the sub-iterations stop converging above ~0.05 on this grid:
-    // the AF path is still weak on airfoil grids (see the flow report); 0.05 after the start.
-    if (n == 20) s.options().dt = 0.05;
-    ASSERT_EQ(s.step(), SolveStatus::Ok) << "step " << n;
+  double cl_first = 0, cl = 0, worst_drop = 0;
+  int max_its = 0;
+  for (int n = 0; n < 80; ++n) {
+    if (n == 1) s.options().dt = 0.25;
+    std::vector<IterationRecord> h;
+    ASSERT_EQ(s.step(&h), SolveStatus::Ok) << "step " << n;
+    worst_drop = std::max(worst_drop, h.back().residual_l2 / std::max(h.front().residual_l2, 1e-300));
+    max_its = std::max(max_its, static_cast<int>(h.size()) - 1);
     cl = section_loads(s, lo)[0].cl;
     if (n == 0) cl_first = cl;
-    if (n < 3 || n % 50 == 0) std::printf("  t %.3f Cl %.5f\n", s.time(), cl);
+    if (n < 3 || n % 20 == 0) std::printf("  t %.3f Cl %.5f (%zu Newton its, residual %.1e -> %.1e)\n", s.time(), cl,
+                                          h.size() - 1, h.front().residual_l2, h.back().residual_l2);
   }
   PotentialSolver ref(g, onset(M, da), steady_options());
   ASSERT_EQ(ref.solve_steady(30, 1e-10), SolveStatus::Ok);
   const double cl_steady = section_loads(ref, lo)[0].cl;
-  std::printf("indicial: Cl(first step, dt 0.01) %.5f vs piston 4 da / M %.5f; Cl(t = %.1f) %.5f vs steady %.5f\n",
-              cl_first, cl0, s.time(), cl, cl_steady);
+  std::printf("indicial: Cl(first step, dt 0.01) %.5f vs piston 4 da / M %.5f; Cl(t = %.2f, dt 0.25) %.5f vs steady "
+              "%.5f; worst residual drop per step %.1e, max %d Newton its\n",
+              cl_first, cl0, s.time(), cl, cl_steady, worst_drop, max_its);
   EXPECT_NEAR(cl_first / cl0, 1.0, 0.15);
-  // Wagner-type recovery: by t ~ 19 c/a_inf (about 10 chords travelled) the lift is well on its way
-  // to, and not beyond, the steady value. Not a time-accuracy check (sub-iterations at dt 0.05 do
-  // not converge fully).
+  EXPECT_LE(worst_drop, 1e-6);
+  // Wagner-type recovery: by t ~ 20 c/a_inf (about 10 chords travelled) the lift is well on its way
+  // to, and not beyond, the steady value.
   EXPECT_GT(cl / cl_steady, 0.8);
   EXPECT_LT(cl / cl_steady, 1.05);
+}
+
+TEST(FlowValidation, TimeMarchingM063ReachesSteadyNewtonLift) {
+  // Impulsive start of NACA 0012 at M 0.63, alpha 2 deg, marched with BDF2 (dt 0.5 for the start,
+  // then 2.0: the implicit Newton step has no stability limit) to t = 200 c/a_inf (126 chords
+  // travelled, the starting vortex long gone through the far field): the lift must equal the steady
+  // Newton lift on the same grid within 1 %.
+  const double M = 0.63, alpha = 2.0 * kDeg;
+  const Grid g = make_airfoil_grid(naca4("0012"), spec(97, 25));
+  SolverOptions op = steady_options();
+  op.far_field = FarFieldType::Characteristic;
+  op.newton_iterations = 8;  // the impulsive first step is strongly nonlinear
+  op.newton_drop = 1e-6;
+  op.dt = 0.5;
+  PotentialSolver s(g, onset(M, alpha), op);
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = M;
+  double cl = 0;
+  while (s.time() < 200.0 - 1e-9) {
+    if (s.time() >= 20.0 - 1e-9) s.options().dt = 2.0;
+    ASSERT_EQ(s.step(), SolveStatus::Ok) << "t " << s.time();
+    cl = section_loads(s, lo)[0].cl;
+  }
+  SolverOptions os = steady_options();
+  os.far_field = FarFieldType::Characteristic;
+  PotentialSolver ref(g, onset(M, alpha), os);
+  ASSERT_EQ(ref.solve_steady(30, 1e-10), SolveStatus::Ok);
+  const double cl_steady = section_loads(ref, lo)[0].cl;
+  std::printf("M 0.63 a 2 time-marched to t = %.0f: Cl %.5f, steady Newton Cl %.5f (difference %+.3f %%), %d steps\n",
+              s.time(), cl, cl_steady, 100 * (cl / cl_steady - 1), s.step_index());
+  EXPECT_NEAR(cl / cl_steady, 1.0, 0.01);
+}
+
+TEST(FlowValidation, AfSubIterationsStayBoundedAtRotorStep) {
+  // The AF path (used where the Newton step is unavailable, i.e. 3-D) with Anderson-accelerated
+  // sub-iterations and implicit far-field rows at dt 0.25 after an indicial step. Before these
+  // changes the plain sub-iterations diverged within 5 steps at this dt. They still do NOT converge
+  // to newton_drop (measured: ||N|| falls only by ~2-10x in 12 sub-iterations, worst rows next to
+  // the outer boundary), so this checks boundedness and a plausible lift only, not time accuracy.
+  const double M = 0.5, da = 0.5 * kDeg;
+  SolverOptions op = steady_options();
+  op.far_field = FarFieldType::Characteristic;
+  op.step_method = StepMethod::AF;
+  op.newton_iterations = 12;
+  op.dt = 0.25;
+  const Grid g = make_airfoil_grid(naca4("0012"), spec(97, 25));
+  PotentialSolver s(g, onset(M, 0.0), op);
+  ASSERT_EQ(s.solve_steady(30, 1e-10), SolveStatus::Ok);
+  s.set_frame(onset(M, da));
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = M;
+  double cl = 0, worst = 0;
+  for (int n = 0; n < 16; ++n) {
+    std::vector<IterationRecord> h;
+    ASSERT_EQ(s.step(&h), SolveStatus::Ok) << "step " << n;
+    worst = std::max(worst, h.back().residual_l2 / h.front().residual_l2);
+    cl = section_loads(s, lo)[0].cl;
+  }
+  std::printf("AF dt 0.25: Cl(t = %.1f) %.5f, worst sub-iteration residual ratio (last/first) %.2f\n", s.time(), cl,
+              worst);
+  EXPECT_TRUE(std::isfinite(cl));
+  EXPECT_GT(cl, 0.0);
+  EXPECT_LT(cl, 4 * da / M * 1.5);
 }

@@ -21,6 +21,7 @@
 //   (optionally set Phi on Fixed boundaries via phi(), then refresh())
 //   steady:   s.solve_steady(max_iter, tol, &history)
 //   unsteady: per step: [s.set_frame(...)] [s.set_grid_positions(x_next)] s.step(&history)
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -43,12 +44,21 @@ enum class SteadyMethod : std::uint8_t {
   PseudoTime,  ///< cycled pseudo-time steps of the AF scheme (any grid)
 };
 
+/// Solution method of the implicit system of one physical time step (step()).
+enum class StepMethod : std::uint8_t {
+  Newton,  ///< 2-D: Newton with the coloured FD Jacobian and sparse LU (robust at any dt); AF in 3-D
+  AF,      ///< AF sweeps as sub-iterations, Anderson-accelerated (any grid)
+};
+
 struct SolverOptions {
   FarFieldType far_field = FarFieldType::Characteristic;
   TimeScheme time_scheme = TimeScheme::BDF2;
   double dt = 0.05;             ///< physical time step (nd, c / a_inf)
   int newton_iterations = 4;    ///< sub-iterations per step
   double newton_drop = 1e-3;    ///< stop sub-iterating when ||N|| fell by this factor
+  /// Anderson acceleration depth of the sub-iterations (0: plain AF sub-iterations), see anderson.hpp.
+  int anderson_depth = 8;
+  StepMethod step_method = StepMethod::Newton;
   double nu_c = 1.5;            ///< artificial density coefficient C
   double mach_c = 0.95;         ///< switching Mach number M_c
   bool bias_span = true;        ///< also bias density in zeta (3-D)
@@ -125,16 +135,20 @@ class PotentialSolver {
   void apply_boundary_conditions(bool steady);
   void compute_density(bool steady);
   double evaluate_residual(bool steady, IterationRecord& rec);
-  void factor_and_solve(double dtau);
+  void factor_and_solve(double dtau, bool steady);
   Vec3 node_gradient(std::size_t n) const;
   bool solved(int i, int j, int k) const;
   double phi_far(std::size_t n) const;
   double far_field_value(std::size_t b, std::size_t c, bool steady) const;
+  double far_field_weight(std::size_t b, std::size_t c, bool steady) const;
   /// (boundary node, inward neighbour) pairs of the far-field boundaries.
   std::vector<std::pair<std::size_t, std::size_t>> far_field_pairs() const;
   SolveStatus solve_steady_newton(int max_iterations, double tolerance, std::vector<IterationRecord>* history);
-  void newton_system(double gamma, std::vector<double>& F);
+  void newton_system(double gamma, std::vector<double>& F, bool steady);
+  SolveStatus newton_solve(bool steady, int max_iterations, double tolerance, std::vector<IterationRecord>* history);
   void finish_steady();
+  /// Boundary values, Kutta/circulation, cut jumps and ghosts from the current Phi.
+  void project(bool steady);
   SolveStatus check_and_restore(const std::vector<double>& backup, double res0, double res);
 
   Grid g_;
@@ -159,9 +173,12 @@ class PotentialSolver {
   std::vector<double> rt_[3];      // biased face density per direction
   std::vector<double> uc_[3];      // node contravariant relative velocities
   std::vector<double> gamma_, gamma_n_, gamma_nm1_;
+  std::vector<double> gamma_src_, gamma_w_;  // Newton step: frozen wake-convection weights
   std::vector<double> mass_cur_;
   std::vector<Vec3> grad_;  // node gradient of Phi (last density evaluation)
   std::vector<double> held_;  // Newton: values of held (Fixed) nodes at the start of the solve
+  struct NewtonCache;
+  std::shared_ptr<NewtonCache> ncache_;  // 2-D Newton: colouring and last factorised Jacobian
   bool have_nm1_ = false;
   bool grid_moving_ = false;
 };

@@ -1,0 +1,31 @@
+#pragma once
+// Anderson acceleration (type II, "Anderson mixing") of a fixed-point iteration x <- G(x).
+//
+// Call sequence per iteration: evaluate g = G(x), then mix(x, g) replaces g by the next iterate
+//   x_{k+1} = g_k - dG gamma,   gamma = argmin || f_k - dF gamma ||_2,   f = g - x,
+// with dF, dG the differences of the last `depth` residuals and images. For a linear map this is
+// equivalent to GMRES on (I - G'); depth 0 leaves g unchanged (plain iteration). The least-squares
+// problem is solved through its (Tikhonov-regularised) normal equations with serial dot products, so
+// the result does not depend on the number of threads.
+#include <cstddef>
+#include <deque>
+#include <vector>
+
+namespace rotor::flow {
+
+class AndersonMixer {
+ public:
+  explicit AndersonMixer(int depth) : depth_(depth < 0 ? 0 : depth) {}
+  int depth() const { return depth_; }
+  void reset() { df_.clear(); dg_.clear(); have_prev_ = false; }
+  /// x: current iterate, g: G(x) on input, next iterate on output (same size as x).
+  void mix(const std::vector<double>& x, std::vector<double>& g);
+
+ private:
+  int depth_;
+  bool have_prev_ = false;
+  std::vector<double> f_prev_, g_prev_;
+  std::deque<std::vector<double>> df_, dg_;
+};
+
+}  // namespace rotor::flow
