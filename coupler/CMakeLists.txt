@@ -3,7 +3,7 @@
 # Shared, installed and exported: outside solvers link these (tests/external_structure).
 add_library(rotor_coupling SHARED
   src/messages.cpp src/memory_transport.cpp src/participant.cpp src/acceleration.cpp
-  src/coordinator.cpp src/mock_flow.cpp src/linear_structure.cpp src/nodes.cpp)
+  src/coordinator.cpp src/mock_flow.cpp src/linear_structure.cpp src/nodes.cpp src/motion_sampling.cpp)
 add_library(rotor::coupling ALIAS rotor_coupling)
 target_include_directories(rotor_coupling PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

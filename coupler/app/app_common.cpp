@@ -8,6 +8,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -143,6 +144,20 @@ std::string version_string() {
   v << "rotor-aeroelastic " << ROTOR_VERSION << " (protobuf " << google::protobuf::internal::VersionString(GOOGLE_PROTOBUF_VERSION)
     << ", schema " << coupling::kSchemaVersion << ")";
   return v.str();
+}
+
+std::string find_script(const std::string& name) {
+  std::error_code ec;
+  const auto bin = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+  for (const auto& dir : {bin / "../share/rotor_aeroelastic", std::filesystem::path(ROTOR_SCRIPTS_DIR)})
+    if (std::filesystem::exists(dir / name)) return (dir / name).string();
+  return {};
+}
+
+void run_plot(const std::string& program, const std::string& script, const std::string& args) {
+  const std::string path = find_script(script);
+  if (path.empty() || std::system(("/usr/bin/python3 '" + path + "' " + args + " 2>&1").c_str()) != 0)
+    std::cerr << program << ": plotting with " << script << " failed (is python3-matplotlib installed?)\n";
 }
 
 void write_file(const std::string& path, const std::string& text) {

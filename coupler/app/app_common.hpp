@@ -42,6 +42,13 @@ const std::atomic<bool>& install_interrupt_handler();
 /// Project version and the versions of the libraries it was built with.
 std::string version_string();
 
+/// Path of a post-processing script: installed next to the programs (../share/rotor_aeroelastic/) or, in a
+/// build tree, in the source tree's scripts/. Empty if neither exists.
+std::string find_script(const std::string& name);
+
+/// Runs a plotting script with /usr/bin/python3 on `args`; failures are reported, never fatal.
+void run_plot(const std::string& program, const std::string& script, const std::string& args);
+
 /// Writes `text` to `path`, creating parent directories; throws std::runtime_error naming the path.
 void write_file(const std::string& path, const std::string& text);
 

@@ -13,6 +13,7 @@
 #include "app_common.hpp"
 #include "rotor/config/cli.hpp"
 #include "rotor/coupling/dds_transport.hpp"
+#include "rotor/coupling/motion_sampling.hpp"
 
 using namespace rotor;
 
@@ -30,15 +31,23 @@ double integrate(const std::vector<double>& r, const std::vector<double>& f) {
 
 class Recorder : public coupling::CoordinatorObserver {
  public:
-  Recorder(const std::string& dir, std::string progress, std::int64_t total)
+  Recorder(const std::string& dir, std::string progress, std::int64_t total, const config::Output& output)
       : history_(dir + "/history.csv"), convergence_(dir + "/convergence.csv"), progress_(std::move(progress)),
-        total_(total), start_(std::chrono::steady_clock::now()) {
+        total_(total), every_(output.history_every()), stations_(output.history_stations().begin(),
+                                                                 output.history_stations().end()),
+        start_(std::chrono::steady_clock::now()) {
     if (!history_ || !convergence_) throw std::runtime_error("cannot write results in " + dir);
     // Full precision: the files are compared across transports and re-read by post-processing.
     history_.precision(17);
     convergence_.precision(17);
     history_ << "step,time_s,azimuth_deg,revolution,iterations,residual_rel,converged,periodicity,"
-                "tip_u_m,tip_v_m,tip_w_m,tip_twist_deg,fz_total_n,fy_total_n,mx_total_nm\n";
+                "tip_u_m,tip_v_m,tip_w_m,tip_twist_deg,fz_total_n,fy_total_n,mx_total_nm";
+    for (double r : stations_) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%gm", r);
+      history_ << ",w_m@" << name << ",v_m@" << name << ",twist_deg@" << name;
+    }
+    history_ << '\n';
     convergence_ << "step,iteration,time_s,azimuth_deg,revolution,residual_abs,residual_rel,relaxation,"
                     "converged,tip_w_m,tip_v_m,tip_twist_rad\n";
   }
@@ -50,13 +59,19 @@ class Recorder : public coupling::CoordinatorObserver {
   }
 
   void on_step(const coupling::StepRecord& s) override {
+    show_progress(s);
+    if ((s.step + 1) % every_ != 0 && s.step + 1 != total_) return;
     const auto& m = s.motion;
     history_ << s.step << ',' << s.time_s << ',' << s.azimuth_deg << ',' << s.revolution << ',' << s.iterations
              << ',' << s.residual_rel << ',' << s.converged << ',' << s.periodicity << ',' << m.u.back() << ','
              << m.v.back() << ',' << m.w.back() << ',' << m.rx.back() * 180 / std::numbers::pi << ','
              << integrate(s.loads.r_m, s.loads.fz) << ',' << integrate(s.loads.r_m, s.loads.fy) << ','
-             << integrate(s.loads.r_m, s.loads.mx) << '\n';
-    show_progress(s);
+             << integrate(s.loads.r_m, s.loads.mx);
+    for (double r : stations_) {
+      const auto p = coupling::sample_motion(m, r);
+      history_ << ',' << p.w << ',' << p.v << ',' << p.twist * 180 / std::numbers::pi;
+    }
+    history_ << '\n';
   }
 
   void on_message(const std::string& m) override { std::cerr << "coordinator: " << m << '\n'; }
@@ -85,6 +100,8 @@ class Recorder : public coupling::CoordinatorObserver {
   std::ofstream history_, convergence_;
   std::string progress_;
   std::int64_t total_;
+  int every_;
+  std::vector<double> stations_;  // radii of the extra history columns [m]
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -101,7 +118,7 @@ int run(const app::Args& args) {
   coupling::DdsOptions dds;
   dds.lease = coupling::Duration(static_cast<long>(c->coupling().lease() * 1000));
   coupling::DdsTransport transport(args.get("--run-id"), coupling::coordinator_subscriptions(), dds);
-  Recorder recorder(out, args.get("--progress", isatty(2) ? "human" : "none"), settings.total_steps);
+  Recorder recorder(out, args.get("--progress", isatty(2) ? "human" : "none"), settings.total_steps, c->output());
   std::cerr << "coordinator: run " << transport.run_id() << " on DDS domain " << coupling::resolve_dds_domain(-1)
             << ", " << settings.total_steps << " steps of " << settings.dt_s * 1e3 << " ms ("
             << 360.0 / settings.steps_per_revolution << " deg)\n";

@@ -1,8 +1,9 @@
 // rotor-run: starts the coordinator and the participants of a case as child processes with a fresh run id,
 // shows a live progress line, stops every child cleanly on Ctrl-C or on any failure, and leaves in DIR the
-// effective case, run.json (versions, run id, command), history.csv, convergence.csv and each process's log.
+// effective case, run.json (versions, run id, command), history.csv, convergence.csv, history.png and each
+// process's log.
 //
-//   rotor-run CASE [--out DIR] [--run-id ID] [--validate]
+//   rotor-run CASE [--out DIR] [--run-id ID] [--no-plot] [--validate]
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: rotor-run CASE [--out DIR] [--run-id ID]\n"
+    "usage: rotor-run CASE [--out DIR] [--run-id ID] [--no-plot]\n"
     "       rotor-run --validate CASE\n"
     "Starts the coordinator and the participants named in the case's `participants` section.\n";
 
@@ -256,6 +257,7 @@ int launch(const app::Args& args, int argc, char** argv) {
   while (std::getline(log, line))
     if (line.rfind("coordinator: ", 0) == 0) verdict = line;
   if (!verdict.empty()) std::cerr << "rotor-run: " << verdict.substr(13) << '\n';
+  if (!args.has("--no-plot") && fs::exists(dir / "history.csv")) app::run_plot("rotor-run", "plot_history.py", "'" + dir.string() + "'");
   std::cerr << "rotor-run: results in " << dir.string() << '\n';
   return code;
 }
@@ -264,7 +266,8 @@ int launch(const app::Args& args, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    const auto args = app::parse_args(argc, argv, {"--out", "--run-id", "--validate"}, {"--help", "--version"});
+    const auto args =
+        app::parse_args(argc, argv, {"--out", "--run-id", "--validate"}, {"--help", "--version", "--no-plot"});
     if (args.has("--help")) return std::cout << kUsage, 0;
     if (args.has("--version")) return std::cout << app::version_string() << '\n', 0;
     if (args.has("--validate")) return config::validate_command("rotor-run", args.get("--validate"), nullptr);

@@ -168,10 +168,9 @@ int run(const app::Args& args) {
           << 100 * (it->second - mp.hz) / mp.hz << '\n';
     }
   }
-  const fs::path plot = fs::path(ROTOR_SCRIPTS_DIR) / "plot_fan.py";
-  std::string cmd = "/usr/bin/python3 '" + plot.string() + "' '" + (out / "frequencies.csv").string() + "'";
-  if (!measured.empty()) cmd += " --comparison '" + (out / "comparison.csv").string() + "'";
-  if (std::system(cmd.c_str()) != 0) std::cerr << "rotor-modes: plotting failed (is python3-matplotlib installed?)\n";
+  std::string plot_args = "'" + (out / "frequencies.csv").string() + "'";
+  if (!measured.empty()) plot_args += " --comparison '" + (out / "comparison.csv").string() + "'";
+  app::run_plot("rotor-modes", "plot_fan.py", plot_args);
   std::cerr << "rotor-modes: results in " << out.string() << '\n';
   return failures ? 3 : 0;
 }

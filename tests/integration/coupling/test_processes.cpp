@@ -54,8 +54,10 @@ void expect_same_history(const fs::path& csv, const coupling::testing::CoupledRe
   }
 }
 
+// Without the plot at the end, so the time to exit measures how fast a run stops.
 Process run(const fs::path& case_file, const fs::path& out, const std::string& log_name) {
-  return start({bin("rotor-run"), case_file.string(), "--out", out.string()}, (out.parent_path() / log_name).string());
+  return start({bin("rotor-run"), case_file.string(), "--out", out.string(), "--no-plot"},
+               (out.parent_path() / log_name).string());
 }
 
 /// Reads "<name> ready (pid N" from the coordinator log, waiting at most `timeout`.
@@ -84,10 +86,20 @@ TEST(Processes, ImplicitRunOverDdsGivesTheInMemoryNumbers) {
   ASSERT_TRUE(ref.outcome.ok()) << ref.outcome.message;
   expect_same_history(dir / "run/history.csv", ref);
   for (const char* f : {"case.pbtxt", "run.json", "convergence.csv", "logs/coordinator.log", "logs/flow.log",
-                        "logs/structure.log"})
+                        "logs/structure.log"})  // history.png is tested with the plotting below
     EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
   // The implicit scheme iterated: more convergence rows than accepted steps.
   EXPECT_GT(read_csv(dir / "run/convergence.csv").size(), 2 * read_csv(dir / "run/history.csv").size());
+}
+
+TEST(Processes, ARunEndsWithAPlotOfItsHistory) {
+  const auto dir = temp_dir("plot");
+  auto p = start({bin("rotor-run"), kCases + "mock_flow.pbtxt", "--out", (dir / "run").string()},
+                 (dir / "rotor-run.log").string());
+  ASSERT_TRUE(p.wait(kRunTimeout));
+  ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+  ASSERT_TRUE(fs::exists(dir / "run/history.png")) << p.stderr_text();
+  EXPECT_GT(fs::file_size(dir / "run/history.png"), 10000u);
 }
 
 TEST(Processes, TwoConcurrentRunsDoNotSeeEachOthersSamples) {

@@ -46,7 +46,8 @@ TEST(StructureNode, KillingTheMockFlowStopsTheRunNamingIt) {
   c.value->mutable_mock_flow()->set_solve_delay(0.002);
   const fs::path file = dir / "long.pbtxt";
   app::write_file(file.string(), config::to_text(*c.value));
-  auto p = start({bin("rotor-run"), file.string(), "--out", (dir / "run").string()}, (dir / "run.log").string());
+  auto p = start({bin("rotor-run"), file.string(), "--out", (dir / "run").string(), "--no-plot"},
+                 (dir / "run.log").string());
   // The flow pid is in the coordinator's log once it is ready.
   pid_t flow = -1;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);

@@ -5,6 +5,7 @@
 
 #include "coupling_scheme_cases.hpp"
 #include "rotor/coupling/memory_transport.hpp"
+#include "rotor/coupling/motion_sampling.hpp"
 
 using namespace rotor::coupling;
 using namespace rotor::coupling::testing;
@@ -260,4 +261,26 @@ TEST(CouplingMemory, ParticipantsNoticeALostCoordinator) {
   stop = true;
   coordinator.join();
   structure.join();
+}
+
+TEST(MotionSampling, HermiteIsExactForCubicBendingAndLinearForTwist) {
+  // w = r^3 (w' = 3 r^2, so theta_y = -3 r^2), v = 2 - r^2, twist = 0.1 r: exact at any radius.
+  BladeMotion m;
+  m.resize(3);
+  m.r_m = {1.0, 1.5, 3.0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double r = m.r_m[i];
+    m.w[i] = r * r * r;
+    m.ry[i] = -3 * r * r;
+    m.v[i] = 2 - r * r;
+    m.rz[i] = -2 * r;
+    m.rx[i] = 0.1 * r;
+  }
+  for (double r : {1.2, 2.0, 2.9}) {
+    const auto s = sample_motion(m, r);
+    EXPECT_NEAR(s.w, r * r * r, 1e-12);
+    EXPECT_NEAR(s.v, 2 - r * r, 1e-12);
+    EXPECT_NEAR(s.twist, 0.1 * r, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(sample_motion(m, 5.0).w, 27.0);  // held outside
 }
