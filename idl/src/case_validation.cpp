@@ -194,7 +194,15 @@ void check_number(const pb::Message& m, const pb::FieldDescriptor* f, int index,
   }
 }
 
-void walk(const pb::Message& m, FieldPath& path, Collector& out) {
+bool required_here(const pb::FieldOptions& o, const Usage& usage) {
+  if (o.HasExtension(required) && o.GetExtension(required)) return true;
+  if (!o.HasExtension(required_for)) return false;
+  const std::string& who = o.GetExtension(required_for);
+  return (who == "structure" && usage.structure) || (who == "flow" && usage.flow) ||
+         (who == "mock_flow" && usage.mock_flow);
+}
+
+void walk(const pb::Message& m, FieldPath& path, const Usage& usage, Collector& out) {
   const pb::Descriptor* d = m.GetDescriptor();
   const pb::Reflection* r = m.GetReflection();
   for (int i = 0; i < d->field_count(); ++i) {
@@ -214,13 +222,13 @@ void walk(const pb::Message& m, FieldPath& path, Collector& out) {
       for (int k = 0; k < n; ++k) {
         path.back().index = k;
         if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-          walk(r->GetRepeatedMessage(m, f, k), path, out);
+          walk(r->GetRepeatedMessage(m, f, k), path, usage, out);
         } else if (is_numeric(f)) {
           check_number(m, f, k, path, out);
         }
       }
     } else if (!r->HasField(m, f)) {
-      if (o.HasExtension(required) && o.GetExtension(required)) {
+      if (required_here(o, usage)) {
         const std::string what = f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE
                                      ? "add a " + f->name() + " { ... } block"
                                      : "add " + f->name() + ": <value>";
@@ -233,7 +241,7 @@ void walk(const pb::Message& m, FieldPath& path, Collector& out) {
                 {f->name()});
       }
     } else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
-      walk(r->GetMessage(m, f), path, out);
+      walk(r->GetMessage(m, f), path, usage, out);
     } else if (is_numeric(f)) {
       check_number(m, f, -1, path, out);
     }
@@ -475,7 +483,7 @@ std::vector<RawProblem> validate_raw(const Case& c, const Usage& usage, const fs
   std::vector<RawProblem> problems;
   Collector out(problems);
   FieldPath path;
-  walk(c, path, out);
+  walk(c, path, usage, out);
   check_cross_fields(c, usage, base_dir, out);
   return problems;
 }

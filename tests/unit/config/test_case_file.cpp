@@ -418,3 +418,34 @@ TEST(ValidateCase, FilesAreCheckedOnlyWhereTheyAreRead) {
   ASSERT_EQ(problems.size(), 1u) << rc::format_problems(problems);
   EXPECT_EQ(problems[0].field_path, "structure.measured_frequencies");
 }
+
+// A rigid-blade flow case gives the blade geometry only; structural properties become required as soon as a
+// structure participant runs.
+TEST(ValidateCase, StructuralSectionPropertiesAreRequiredOnlyForAStructure) {
+  const std::string text = R"(name: "rigid_blade"
+rotor {
+  blades: 2
+  radius: 1.143
+  root_radius: 0.2
+  chord: 0.1905
+  sections { radius: 0.2 }
+  sections { radius: 1.143 twist_deg: 0 }
+}
+operating { rpm: 1250 collective_deg: 8 }
+flow { grid { chordwise: 96 normal: 16 spanwise: 32 } }
+)";
+  const rotor::config::Usage flow_only{false, true, false, false};
+  const auto ok = rotor::config::parse_case_text(text, "rigid.pbtxt", &flow_only);
+  EXPECT_TRUE(ok.ok()) << rotor::config::format_problems(ok.problems);
+
+  const rotor::config::Usage with_structure{true, true, false, false};
+  const auto bad = rotor::config::parse_case_text(text + "structure { elements: 8 }\n", "rigid.pbtxt", &with_structure);
+  ASSERT_FALSE(bad.ok());
+  int missing = 0;
+  for (const auto& p : bad.problems)
+    if (p.field_path.rfind("rotor.sections[", 0) == 0 && p.message == "required field is missing") {
+      ++missing;
+      EXPECT_GT(p.line, 0) << p.field_path;
+    }
+  EXPECT_EQ(missing, 2 * 7);  // mass, EI flap, EI lag, GJ, EA, k_m1, k_m2 on both rows
+}
