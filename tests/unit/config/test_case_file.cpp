@@ -449,3 +449,22 @@ flow { grid { chordwise: 96 normal: 16 spanwise: 32 } }
     }
   EXPECT_EQ(missing, 2 * 7);  // mass, EI flap, EI lag, GJ, EA, k_m1, k_m2 on both rows
 }
+
+// The Caradonna-Tung hover cases are rigid-blade flow cases (run by rotor-flow, not rotor-run).
+TEST(ReferenceCases, CaradonnaTungCasesAreValidFlowCases) {
+  const rotor::config::Usage flow_only{false, true, false, false};
+  const std::pair<const char*, double> cases[] = {{"caradonna_tung_8deg_1250rpm", 0.439},
+                                                  {"caradonna_tung_8deg_2500rpm", 0.877},
+                                                  {"caradonna_tung_0deg_1500rpm", 0.520}};
+  for (const auto& [name, mach] : cases) {
+    const auto r = rotor::config::load_case_file(std::string(ROTOR_SOURCE_DIR) + "/cases/" + name + ".pbtxt", &flow_only);
+    ASSERT_TRUE(r.ok()) << name << "\n" << rotor::config::format_problems(r.problems);
+    EXPECT_DOUBLE_EQ(r.value->rotor().radius(), 1.143);
+    EXPECT_DOUBLE_EQ(r.value->rotor().chord(), 0.1905);
+    EXPECT_DOUBLE_EQ(r.value->rotor().precone_deg(), 0.5);
+    // The tabulated tip Mach number is the similarity parameter; the rotor speed follows from it.
+    EXPECT_DOUBLE_EQ(r.value->operating().tip_mach(), mach);
+    EXPECT_NEAR(rotor::config::omega_rad_s(*r.value) * 1.143 / 340.29, mach, 1e-12) << name;
+    EXPECT_TRUE(std::filesystem::exists(r.value->flow().measured_pressures())) << name;
+  }
+}
