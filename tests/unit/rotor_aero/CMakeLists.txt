@@ -1,0 +1,3 @@
+rotor_add_gtest(NAME rotor_aero_unit_tests LABEL unit
+  SOURCES test_kinematics.cpp test_section_aero.cpp test_inflow.cpp test_rotor_loads.cpp
+  LIBS rotor::rotor_aero TIMEOUT 60)

@@ -1,0 +1,129 @@
+// Quasi-steady section loads: airfoil model (lift slope, compressibility, stall) and the resolution into
+// the hub rotating frame, including reverse flow.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rotor/flow/section_aero.hpp"
+
+using namespace rotor::flow;
+
+namespace {
+constexpr double kDeg = kRotorAeroPi / 180.0;
+
+SectionVelocity velocity(double u_t, double u_p, double pitch) {
+  SectionVelocity v;
+  v.u_t = u_t;
+  v.u_p = u_p;
+  v.pitch = pitch;
+  return v;
+}
+}  // namespace
+
+TEST(SectionAero, SymmetricAirfoilAtZeroAlphaHasNoLiftButDrag) {
+  const AirfoilModel naca;
+  const Atmosphere air;
+  const BladeElementLoads l = blade_element_loads(velocity(150.0, 0.0, 0.0), 0.2, naca, air);
+  EXPECT_EQ(l.coefficients.cl, 0.0);
+  EXPECT_EQ(l.fz, 0.0);
+  EXPECT_EQ(l.mx, 0.0);
+  EXPECT_NEAR(l.coefficients.cd, naca.cd0, 1e-15);
+  EXPECT_NEAR(l.fy, -0.5 * air.density * 150.0 * 150.0 * 0.2 * naca.cd0, 1e-12);  // resists rotation
+  // and the same at an inflow angle equal to the pitch: the angle of attack, not the pitch, matters
+  const BladeElementLoads m = blade_element_loads(velocity(150.0, 150.0 * std::tan(4 * kDeg), 4 * kDeg), 0.2,
+                                                  naca, air);
+  EXPECT_NEAR(m.alpha, 0.0, 1e-14);
+  EXPECT_NEAR(m.lift, 0.0, 1e-12);
+}
+
+TEST(SectionAero, LowMachLiftSlopeFollowsPrandtlGlauert) {
+  for (auto corr : {CompressibilityCorrection::kPrandtlGlauert, CompressibilityCorrection::kKarmanTsien}) {
+    AirfoilModel m;
+    m.correction = corr;
+    for (double mach : {0.0, 0.2, 0.4, 0.6}) {
+      const double h = 1e-5;
+      const double slope = (m.coefficients(h, mach).cl - m.coefficients(-h, mach).cl) / (2.0 * h);
+      EXPECT_NEAR(slope, 2.0 * kRotorAeroPi / std::sqrt(1.0 - mach * mach), 1e-6) << "M " << mach;
+      EXPECT_NEAR(m.lift_slope_at(mach), 2.0 * kRotorAeroPi / std::sqrt(1.0 - mach * mach), 1e-12);
+    }
+  }
+  // Karman-Tsien gives more lift than Prandtl-Glauert once the lift is not small, more so at higher Mach
+  AirfoilModel pg, kt;
+  kt.correction = CompressibilityCorrection::kKarmanTsien;
+  const double gap06 = kt.coefficients(8 * kDeg, 0.6).cl / pg.coefficients(8 * kDeg, 0.6).cl - 1.0;
+  const double gap08 = kt.coefficients(8 * kDeg, 0.8).cl / pg.coefficients(8 * kDeg, 0.8).cl - 1.0;
+  EXPECT_GT(gap06, 0.0);
+  EXPECT_GT(gap08, 2.0 * gap06);
+  // the correction is capped below M = 1 (finite lift at and beyond sonic speed)
+  EXPECT_TRUE(std::isfinite(pg.coefficients(2 * kDeg, 1.2).cl));
+  EXPECT_NEAR(pg.coefficients(2 * kDeg, 1.2).cl, pg.coefficients(2 * kDeg, pg.mach_cap).cl, 1e-15);
+  AirfoilModel none;
+  none.correction = CompressibilityCorrection::kNone;
+  EXPECT_NEAR(none.coefficients(3 * kDeg, 0.8).cl, 2.0 * kRotorAeroPi * 3 * kDeg, 1e-14);
+}
+
+TEST(SectionAero, StallLimitsTheLiftAndRaisesTheDrag) {
+  const AirfoilModel m;
+  const double as = m.stall_angle;
+  // continuous at the stall angle, falling beyond it
+  EXPECT_NEAR(m.coefficients(as - 1e-9, 0.0).cl, m.coefficients(as + 1e-9, 0.0).cl, 1e-6);
+  EXPECT_NEAR(m.coefficients(as - 1e-9, 0.0).cd, m.coefficients(as + 1e-9, 0.0).cd, 1e-6);
+  EXPECT_LT(m.coefficients(as + 5 * kDeg, 0.0).cl, m.coefficients(as, 0.0).cl);
+  EXPECT_GT(m.coefficients(as + 5 * kDeg, 0.0).cd, 3.0 * m.coefficients(as, 0.0).cd);
+  // flat plate at 90 deg: no lift, drag ~ 2, the centre of pressure at mid-chord (nose-down cm)
+  const AirfoilCoefficients c90 = m.coefficients(0.5 * kRotorAeroPi, 0.0);
+  EXPECT_NEAR(c90.cl, 0.0, 1e-3);
+  EXPECT_NEAR(c90.cd, 2.0, 0.05);
+  EXPECT_NEAR(c90.cm, -0.25 * c90.cd, 1e-3);
+  // odd in alpha
+  EXPECT_NEAR(m.coefficients(-20 * kDeg, 0.3).cl, -m.coefficients(20 * kDeg, 0.3).cl, 1e-15);
+  EXPECT_NEAR(m.coefficients(-20 * kDeg, 0.3).cm, -m.coefficients(20 * kDeg, 0.3).cm, 1e-15);
+}
+
+TEST(SectionAero, HubFrameSignsPositivePitchLiftsAndDragResistsRotation) {
+  const AirfoilModel m;
+  const Atmosphere air;
+  const double ut = 120.0, c = 0.2;
+  const BladeElementLoads l = blade_element_loads(velocity(ut, 0.0, 6 * kDeg), c, m, air);
+  EXPECT_GT(l.fz, 0.0);  // thrust +z
+  EXPECT_LT(l.fy, 0.0);  // drag toward the trailing edge (-y)
+  EXPECT_NEAR(l.fz, l.lift, 1e-12);
+  EXPECT_NEAR(l.mx, 0.0, 1e-12);  // attached, symmetric, elastic axis at c/4
+  // with downwash the lift vector tilts back: induced drag adds to -fy
+  const BladeElementLoads d = blade_element_loads(velocity(ut, 6.0, 6 * kDeg + std::atan(6.0 / ut)), c, m, air);
+  EXPECT_NEAR(d.alpha, 6 * kDeg, 1e-12);
+  EXPECT_LT(d.fy, l.fy * 1.5);
+  EXPECT_NEAR(d.fy, -d.lift * std::sin(std::atan2(6.0, ut)) - d.drag * std::cos(std::atan2(6.0, ut)), 1e-9);
+  // an elastic axis behind the quarter chord: the lift at c/4 pitches the nose up
+  const BladeElementLoads aft = blade_element_loads(velocity(ut, 0.0, 6 * kDeg), c, m, air, 0.35);
+  EXPECT_NEAR(aft.mx, 0.10 * c * (std::cos(6 * kDeg) * aft.fz - std::sin(6 * kDeg) * aft.fy), 1e-9);
+  EXPECT_GT(aft.mx, 0.0);
+  // a blade coned up: the normal force leans inward (fx < 0)
+  SectionVelocity coned = velocity(ut, 0.0, 6 * kDeg);
+  coned.flap_angle = 0.05;
+  const BladeElementLoads cl = blade_element_loads(coned, c, m, air);
+  EXPECT_NEAR(cl.fx, -l.fz * std::sin(0.05), 1e-9);
+  EXPECT_NEAR(cl.fz, l.fz * std::cos(0.05), 1e-9);
+}
+
+TEST(SectionAero, ReverseFlowMeasuresAlphaFromTheTrailingEdge) {
+  const AirfoilModel m;
+  const Atmosphere air;
+  const double c = 0.2, theta = 5 * kDeg;
+  // air comes from behind (U_T < 0): nose-up pitch presents the trailing edge low -> downward lift
+  const BladeElementLoads r = blade_element_loads(velocity(-30.0, 0.0, theta), c, m, air);
+  EXPECT_TRUE(r.reverse_flow);
+  EXPECT_NEAR(r.alpha, theta, 1e-12);
+  EXPECT_LT(r.fz, 0.0);
+  EXPECT_NEAR(r.fz, -r.lift, 1e-12);
+  EXPECT_GT(r.fy, 0.0);  // drag along the air, i.e. toward +y
+  // the reversed aerodynamic centre sits at 3/4 chord: a downward force behind the axis is nose up
+  EXPECT_NEAR(r.mx, 0.5 * c * (std::cos(theta) * (-r.fz) + std::sin(theta) * r.fy), 1e-9);
+  EXPECT_GT(r.mx, 0.0);
+  // and the lift magnitude equals normal flow at the same |U| and angle
+  const BladeElementLoads n = blade_element_loads(velocity(30.0, 0.0, theta), c, m, air);
+  EXPECT_NEAR(r.lift, n.lift, 1e-12);
+  // reverse flow with an up-going air stream: the angle stays within [-90, 90] deg of the trailing edge
+  const BladeElementLoads u = blade_element_loads(velocity(-30.0, -3.0, theta), c, m, air);
+  EXPECT_NEAR(u.alpha, theta + std::atan2(-3.0, 30.0), 1e-12);
+}

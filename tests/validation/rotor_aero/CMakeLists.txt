@@ -1,0 +1,3 @@
+rotor_add_gtest(NAME rotor_aero_validation_tests LABEL validation
+  SOURCES test_caradonna_tung_bem.cpp
+  LIBS rotor::rotor_aero TIMEOUT 60)
