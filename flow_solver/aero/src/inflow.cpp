@@ -44,9 +44,9 @@ BemEval evaluate_station(const RotorGeometry& g, const OperatingState& op, const
   const double theta = blade_pitch(g, op, x, 0.0) - op.theta1c;  // collective + twist only
   const double tip_mach = op.omega * g.radius / air.speed_of_sound;
   s.phi = std::atan2(s.lambda, x);
-  s.tip_loss = (o.tip_loss || o.root_loss) ? prandtl_loss_factor(g.blade_count, x, s.phi, o.tip_loss,
-                                                                  o.root_loss)
-                                           : 1.0;
+  s.tip_loss = (o.tip_loss || o.root_loss)
+                   ? prandtl_loss_factor(g.blade_count, x, s.phi, o.tip_loss, o.root_loss)
+                   : 1.0;
   if (o.small_angle) {
     s.alpha = theta - s.lambda / x;
     s.mach = x * tip_mach;
@@ -57,8 +57,8 @@ BemEval evaluate_station(const RotorGeometry& g, const OperatingState& op, const
     const double q2 = x * x + s.lambda * s.lambda;
     s.alpha = theta - s.phi;
     s.mach = std::sqrt(q2) * tip_mach;
-    s.coefficients = airfoil.coefficients(std::clamp(s.alpha, -0.5 * kRotorAeroPi, 0.5 * kRotorAeroPi),
-                                          s.mach);
+    s.coefficients =
+        airfoil.coefficients(std::clamp(s.alpha, -0.5 * kRotorAeroPi, 0.5 * kRotorAeroPi), s.mach);
     const double cp = std::cos(s.phi), sp = std::sin(s.phi);
     s.dct_dx = 0.5 * sigma * q2 * (s.coefficients.cl * cp - s.coefficients.cd * sp);
     s.dcq_dx = 0.5 * sigma * q2 * (s.coefficients.cl * sp + s.coefficients.cd * cp) * x;
@@ -74,8 +74,9 @@ HoverBemResult solve_hover_bem(const RotorGeometry& g, const OperatingState& op,
                                const AirfoilModel& airfoil, std::span<const double> x_stations,
                                const HoverBemOptions& o) {
   if (op.mu_x() != 0.0)
-    throw std::invalid_argument("solve_hover_bem: OperatingState.mu * cos(shaft_tilt) must be 0 (hover or "
-                                "axial flight); use the forward-flight inflow models instead");
+    throw std::invalid_argument(
+        "solve_hover_bem: OperatingState.mu * cos(shaft_tilt) must be 0 (hover or "
+        "axial flight); use the forward-flight inflow models instead");
   if (op.mu_z() < 0.0)
     throw std::invalid_argument("solve_hover_bem: descent (mu_z < 0) is outside momentum theory");
   if (x_stations.size() < 2) throw std::invalid_argument("solve_hover_bem: need at least two stations");
@@ -106,8 +107,14 @@ HoverBemResult solve_hover_bem(const RotorGeometry& g, const OperatingState& op,
     for (int it = 0; it < o.max_iterations; ++it) {
       const double m = 0.5 * (lo + hi);
       mid = f(m);
-      if (mid.residual > 0.0) lo = m; else hi = m;
-      if (hi - lo < o.tolerance) { ok = true; break; }
+      if (mid.residual > 0.0)
+        lo = m;
+      else
+        hi = m;
+      if (hi - lo < o.tolerance) {
+        ok = true;
+        break;
+      }
     }
     mid = f(0.5 * (lo + hi));
     mid.s.converged = ok && std::abs(hi) < 1e3 && std::abs(lo) < 1e3;
@@ -153,21 +160,29 @@ MomentumInflow glauert_inflow(double ct, double mu_x, double mu_z, double tolera
 LinearInflowFactors linear_inflow_factors(LinearInflowModel model, double chi, double mu_x, double lambda) {
   LinearInflowFactors k;
   switch (model) {
-    case LinearInflowModel::kColeman: k.kx = std::tan(0.5 * chi); break;
+    case LinearInflowModel::kColeman:
+      k.kx = std::tan(0.5 * chi);
+      break;
     case LinearInflowModel::kDrees: {
       const double s = std::sin(chi);
       k.kx = std::abs(s) < 1e-12 ? 0.0 : 4.0 / 3.0 * (1.0 - std::cos(chi) - 1.8 * mu_x * mu_x) / s;
       k.ky = -2.0 * mu_x;
       break;
     }
-    case LinearInflowModel::kPittPeters: k.kx = 15.0 * kRotorAeroPi / 32.0 * std::tan(0.5 * chi); break;
-    case LinearInflowModel::kWhiteBlake: k.kx = std::sqrt(2.0) * std::sin(chi); break;
+    case LinearInflowModel::kPittPeters:
+      k.kx = 15.0 * kRotorAeroPi / 32.0 * std::tan(0.5 * chi);
+      break;
+    case LinearInflowModel::kWhiteBlake:
+      k.kx = std::sqrt(2.0) * std::sin(chi);
+      break;
     case LinearInflowModel::kPayne: {
       const double r = mu_x / lambda;
       k.kx = 4.0 / 3.0 * r / (1.2 + r);
       break;
     }
-    case LinearInflowModel::kHowlett: k.kx = std::sin(chi) * std::sin(chi); break;
+    case LinearInflowModel::kHowlett:
+      k.kx = std::sin(chi) * std::sin(chi);
+      break;
   }
   return k;
 }
@@ -197,9 +212,11 @@ Eigen::Matrix3d PittPetersInflow::gain_shape(double chi) {
   const double X = std::tan(0.5 * chi);
   const double t = 15.0 * kRotorAeroPi / 64.0 * X;
   Eigen::Matrix3d l;
-  l << 0.5, 0.0, -t,
+  // clang-format off
+  l << 0.5, 0.0,                 -t,
        0.0, 2.0 * (1.0 + X * X), 0.0,
-       t, 0.0, 2.0 * (1.0 - X * X);
+       t,   0.0,                 2.0 * (1.0 - X * X);
+  // clang-format on
   return l;
 }
 
@@ -218,8 +235,7 @@ PittPetersInflow::State PittPetersInflow::derivative(const State& s, const PittP
   const double v_m = v_t > 0.0 ? (mu_x * mu_x + lam * (lam + s(0))) / v_t : 0.0;
   const double chi = std::atan2(mu_x, lam);
   // L^-1 = diag(V_T, V_m, V_m) Lt^-1 (no division by the mass-flow parameters, so V = 0 is fine)
-  const Eigen::Matrix3d l_inv =
-      Eigen::Vector3d(v_t, v_m, v_m).asDiagonal() * gain_shape(chi).inverse();
+  const Eigen::Matrix3d l_inv = Eigen::Vector3d(v_t, v_m, v_m).asDiagonal() * gain_shape(chi).inverse();
   const Eigen::Vector3d rhs = Eigen::Vector3d(f.ct, f.c1s, f.c1c) - l_inv * s;
   return apparent_mass().diagonal().cwiseInverse().asDiagonal() * rhs;
 }

@@ -69,7 +69,8 @@ RotorLoads rotor_loads(std::span<const BladeLoadIntegrals> blades, std::span<con
 
 RotorLoads blade_element_rotor_loads(const RotorGeometry& g, const OperatingState& op, const Atmosphere& air,
                                      const AirfoilModel& airfoil, std::span<const double> x_stations,
-                                     double psi, const std::function<double(double x, double psi)>& lambda_i) {
+                                     double psi,
+                                     const std::function<double(double x, double psi)>& lambda_i) {
   const std::size_t n = x_stations.size();
   std::vector<double> r(n), fy(n), fz(n);
   std::vector<BladeLoadIntegrals> blades;

@@ -78,7 +78,8 @@ TEST(HoverBem, UntwistedNoTipLossReproducesClosedFormInflow) {
 }
 
 TEST(HoverBem, IdealTwistGivesUniformInflowAndMomentumThrust) {
-  // theta(x) = theta_tip / x: uniform lambda = sigma a/16 (sqrt(1 + 32 theta_tip/(sigma a)) - 1), C_T = 2 lambda^2
+  // theta(x) = theta_tip / x: uniform lambda = sigma a/16 (sqrt(1 + 32 theta_tip/(sigma a)) - 1), C_T = 2
+  // lambda^2
   Rotor r = test_rotor(0.0);
   const double theta_tip = 6 * kDeg;
   r.g.twist = [theta_tip](double x) { return theta_tip / x; };
@@ -230,4 +231,19 @@ TEST(PittPeters, CoupledToBladeElementsInHoverMatchesUniformInflowRotor) {
   EXPECT_NEAR(pp.state()(0), std::sqrt(loads.ct / 2.0), 1e-8);
   EXPECT_GT(loads.ct, 0.003);
   EXPECT_NEAR(loads.c1s, 0.0, 1e-12);  // axisymmetric: no first-harmonic forcing
+}
+
+TEST(PittPeters, RungeKuttaStepIsFourthOrder) {
+  // Hover start-up from a small inflow under constant C_T: the error at psi = 2 rad against a fine
+  // reference falls by ~2^4 per halving of the step.
+  auto integrate = [](int n) {
+    PittPetersInflow pp(PittPetersInflow::State(0.01, 0.0, 0.002));
+    for (int i = 0; i < n; ++i) pp.step(2.0 / n, {0.006, 0.0, 1e-4}, 0.05, 0.0);
+    return pp.state();
+  };
+  const PittPetersInflow::State ref = integrate(4096);
+  const double e1 = (integrate(8) - ref).norm(), e2 = (integrate(16) - ref).norm();
+  const double order = std::log2(e1 / e2);
+  EXPECT_GT(order, 3.7);
+  EXPECT_LT(order, 4.5);
 }

@@ -46,7 +46,8 @@ TEST(RotorLoads, CoefficientDefinitions) {
 }
 
 TEST(RotorLoads, ProfileDragOnlyGivesTheAnalyticTorqueAndNoThrust) {
-  // theta = 0, no inflow: alpha = 0, only cd0. Q = N_b int 1/2 rho (Omega r)^2 c cd0 r dr = N_b rho Omega^2 c cd0 R^4/8
+  // theta = 0, no inflow: alpha = 0, only cd0. Q = N_b int 1/2 rho (Omega r)^2 c cd0 r dr = N_b rho Omega^2 c
+  // cd0 R^4/8
   const RotorGeometry g = mr1();
   OperatingState op;
   op.omega = 104.72;
@@ -70,7 +71,8 @@ TEST(RotorLoads, PositiveCollectiveGivesThrustUpAndMatchesBladeElementTheory) {
   const Atmosphere air;
   const auto xs = stations(0.0, 1.0, 401);
   const double lam = 0.03;
-  const RotorLoads l = blade_element_rotor_loads(g, op, air, a, xs, 0.0, [lam](double, double) { return lam; });
+  const RotorLoads l =
+      blade_element_rotor_loads(g, op, air, a, xs, 0.0, [lam](double, double) { return lam; });
   EXPECT_GT(l.thrust, 0.0);
   EXPECT_GT(l.torque, 0.0);
   EXPECT_GT(l.power, 0.0);
@@ -79,7 +81,8 @@ TEST(RotorLoads, PositiveCollectiveGivesThrustUpAndMatchesBladeElementTheory) {
   EXPECT_NEAR(l.ct / (0.5 * sigma * 2.0 * kRotorAeroPi * (op.theta0 / 3.0 - lam / 2.0)), 1.0, 0.01);
   // negative collective: thrust down
   op.theta0 = -5 * kDeg;
-  EXPECT_LT(blade_element_rotor_loads(g, op, air, a, xs, 0.0, [](double, double) { return 0.0; }).thrust, 0.0);
+  EXPECT_LT(blade_element_rotor_loads(g, op, air, a, xs, 0.0, [](double, double) { return 0.0; }).thrust,
+            0.0);
 }
 
 TEST(RotorLoads, ForwardFlightWithoutCyclicRollsTowardTheRetreatingSide) {

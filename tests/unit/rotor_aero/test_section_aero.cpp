@@ -30,8 +30,8 @@ TEST(SectionAero, SymmetricAirfoilAtZeroAlphaHasNoLiftButDrag) {
   EXPECT_NEAR(l.coefficients.cd, naca.cd0, 1e-15);
   EXPECT_NEAR(l.fy, -0.5 * air.density * 150.0 * 150.0 * 0.2 * naca.cd0, 1e-12);  // resists rotation
   // and the same at an inflow angle equal to the pitch: the angle of attack, not the pitch, matters
-  const BladeElementLoads m = blade_element_loads(velocity(150.0, 150.0 * std::tan(4 * kDeg), 4 * kDeg), 0.2,
-                                                  naca, air);
+  const BladeElementLoads m =
+      blade_element_loads(velocity(150.0, 150.0 * std::tan(4 * kDeg), 4 * kDeg), 0.2, naca, air);
   EXPECT_NEAR(m.alpha, 0.0, 1e-14);
   EXPECT_NEAR(m.lift, 0.0, 1e-12);
 }
@@ -90,7 +90,8 @@ TEST(SectionAero, HubFrameSignsPositivePitchLiftsAndDragResistsRotation) {
   EXPECT_NEAR(l.fz, l.lift, 1e-12);
   EXPECT_NEAR(l.mx, 0.0, 1e-12);  // attached, symmetric, elastic axis at c/4
   // with downwash the lift vector tilts back: induced drag adds to -fy
-  const BladeElementLoads d = blade_element_loads(velocity(ut, 6.0, 6 * kDeg + std::atan(6.0 / ut)), c, m, air);
+  const BladeElementLoads d =
+      blade_element_loads(velocity(ut, 6.0, 6 * kDeg + std::atan(6.0 / ut)), c, m, air);
   EXPECT_NEAR(d.alpha, 6 * kDeg, 1e-12);
   EXPECT_LT(d.fy, l.fy * 1.5);
   EXPECT_NEAR(d.fy, -d.lift * std::sin(std::atan2(6.0, ut)) - d.drag * std::cos(std::atan2(6.0, ut)), 1e-9);
@@ -126,4 +127,30 @@ TEST(SectionAero, ReverseFlowMeasuresAlphaFromTheTrailingEdge) {
   // reverse flow with an up-going air stream: the angle stays within [-90, 90] deg of the trailing edge
   const BladeElementLoads u = blade_element_loads(velocity(-30.0, -3.0, theta), c, m, air);
   EXPECT_NEAR(u.alpha, theta + std::atan2(-3.0, 30.0), 1e-12);
+}
+
+TEST(SectionAero, ElasticTwistAndFlapRateChangeTheLiftThroughTheAngleOfAttack) {
+  // Kinematics -> loads chain: +0.5 deg elastic twist adds a0/beta * 0.5 deg of cl; flapping up at w_dot
+  // lowers alpha by atan(w_dot / U_T).
+  RotorGeometry g;
+  g.radius = 2.437;
+  g.chord = 0.2216;
+  OperatingState op;
+  op.omega = 104.72;
+  op.theta0 = 5 * kDeg;
+  const Atmosphere air;
+  const AirfoilModel m;
+  const double r = 1.8;
+  const SectionVelocity v0 = section_velocity(g, op, r, 0.0);
+  SectionMotion tw;
+  tw.elastic_twist = 0.5 * kDeg;
+  const SectionVelocity v1 = section_velocity(g, op, r, 0.0, tw);
+  const BladeElementLoads l0 = blade_element_loads(v0, g.chord, m, air);
+  const BladeElementLoads l1 = blade_element_loads(v1, g.chord, m, air);
+  EXPECT_NEAR(l1.coefficients.cl - l0.coefficients.cl, m.lift_slope_at(l0.mach) * 0.5 * kDeg, 1e-12);
+  SectionMotion fl;
+  fl.flap_rate = 4.0;
+  const BladeElementLoads l2 = blade_element_loads(section_velocity(g, op, r, 0.0, fl), g.chord, m, air);
+  EXPECT_NEAR(l2.alpha, 5 * kDeg - std::atan2(4.0, op.omega * r), 1e-12);
+  EXPECT_LT(l2.fz, l0.fz);  // flapping up is damped aerodynamically
 }

@@ -34,7 +34,7 @@ struct CtCase {
   const char* name;
   double rpm;
   double ct_measured;
-  std::vector<double> x_cl;   // stations with printed section C_L
+  std::vector<double> x_cl;  // stations with printed section C_L
   std::vector<double> cl_measured;
 };
 
@@ -65,7 +65,8 @@ double interpolate_cl(const HoverBemResult& b, double x) {
   for (std::size_t i = 1; i < b.stations.size(); ++i) {
     const auto& a = b.stations[i - 1];
     const auto& c = b.stations[i];
-    if (x <= c.x) return a.coefficients.cl + (c.coefficients.cl - a.coefficients.cl) * (x - a.x) / (c.x - a.x);
+    if (x <= c.x)
+      return a.coefficients.cl + (c.coefficients.cl - a.coefficients.cl) * (x - a.x) / (c.x - a.x);
   }
   return b.stations.back().coefficients.cl;
 }
@@ -83,8 +84,9 @@ TEST_P(CaradonnaTungBem, BemOverpredictsThrustAndSectionLiftAsExpectedWithoutThe
   const double ct_incomp = run(c.rpm, 0.2, CompressibilityCorrection::kNone, true).ct;
   const double ct_kt = run(c.rpm, 0.2, CompressibilityCorrection::kKarmanTsien, true).ct;
   const double ct_noloss = run(c.rpm, 0.2, CompressibilityCorrection::kPrandtlGlauert, false).ct;
-  std::printf("[C-T %s] BEM+tip loss (PG, root 0.2R) C_T = %.5f, measured %.5f, error %+.1f %% (15 %% gate: %s)\n",
-              c.name, b.ct, c.ct_measured, 100.0 * err, std::abs(err) < 0.15 ? "met" : "NOT met");
+  std::printf(
+      "[C-T %s] BEM+tip loss (PG, root 0.2R) C_T = %.5f, measured %.5f, error %+.1f %% (15 %% gate: %s)\n",
+      c.name, b.ct, c.ct_measured, 100.0 * err, std::abs(err) < 0.15 ? "met" : "NOT met");
   std::printf("[C-T %s]   root 0.01R %.5f | no compressibility %.5f | Karman-Tsien %.5f | no tip loss %.5f\n",
               c.name, ct_root0, ct_incomp, ct_kt, ct_noloss);
   for (std::size_t i = 0; i < c.x_cl.size(); ++i) {
@@ -97,9 +99,11 @@ TEST_P(CaradonnaTungBem, BemOverpredictsThrustAndSectionLiftAsExpectedWithoutThe
   // 2.10 deg at 0.80 R for 8 deg / 2500 rpm; BEM's larger angle is the missing tip-vortex downwash.
   for (const auto& st : b.stations) {
     if (st.x >= 0.80) {
-      std::printf("[C-T %s]   BEM angle of attack at r/R %.3f: %.2f deg (inflow angle %.2f deg)\n", c.name, st.x,
-                  st.alpha * 180.0 / kRotorAeroPi, st.phi * 180.0 / kRotorAeroPi);
-      if (c.rpm > 2000.0) EXPECT_GT(st.alpha * 180.0 / kRotorAeroPi, 2.10);
+      std::printf("[C-T %s]   BEM angle of attack at r/R %.3f: %.2f deg (inflow angle %.2f deg)\n", c.name,
+                  st.x, st.alpha * 180.0 / kRotorAeroPi, st.phi * 180.0 / kRotorAeroPi);
+      if (c.rpm > 2000.0) {
+        EXPECT_GT(st.alpha * 180.0 / kRotorAeroPi, 2.10);
+      }
       break;
     }
   }
@@ -111,10 +115,17 @@ TEST_P(CaradonnaTungBem, BemOverpredictsThrustAndSectionLiftAsExpectedWithoutThe
   EXPECT_NEAR(ct_incomp, run(1250.0, 0.2, CompressibilityCorrection::kNone, true).ct, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Hover8deg, CaradonnaTungBem,
-    ::testing::Values(CtCase{"8deg_1250rpm_M0.439", 1250.0, 0.00459, {0.50, 0.68, 0.80, 0.89, 0.96},
-                             {0.2345, 0.2815, 0.2886, 0.3143, 0.2683}},
-                      CtCase{"8deg_2500rpm_M0.877", 2500.0, 0.00473, {0.50, 0.68, 0.80, 0.89, 0.96},
-                             {0.2298, 0.2842, 0.2736, 0.2989, 0.3175}}),
-    [](const ::testing::TestParamInfo<CtCase>& i) { return i.index == 0 ? std::string("M0439") : std::string("M0877"); });
+INSTANTIATE_TEST_SUITE_P(Hover8deg, CaradonnaTungBem,
+                         ::testing::Values(CtCase{"8deg_1250rpm_M0.439",
+                                                  1250.0,
+                                                  0.00459,
+                                                  {0.50, 0.68, 0.80, 0.89, 0.96},
+                                                  {0.2345, 0.2815, 0.2886, 0.3143, 0.2683}},
+                                           CtCase{"8deg_2500rpm_M0.877",
+                                                  2500.0,
+                                                  0.00473,
+                                                  {0.50, 0.68, 0.80, 0.89, 0.96},
+                                                  {0.2298, 0.2842, 0.2736, 0.2989, 0.3175}}),
+                         [](const ::testing::TestParamInfo<CtCase>& i) {
+                           return i.index == 0 ? std::string("M0439") : std::string("M0877");
+                         });

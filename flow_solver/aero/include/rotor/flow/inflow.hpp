@@ -23,11 +23,10 @@
 //     (This is Peters & HaQuang 1988 with the sign of the moment rows flipped so that the apparent mass is
 //     positive.) The steady state with C_1s = C_1c = 0 is Glauert's momentum inflow with
 //     kx = 15 pi/32 tan(chi/2), and in hover l0 = sqrt(C_T/2).
+#include <Eigen/Dense>
 #include <cstdint>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "rotor/flow/rotor_kinematics.hpp"
 #include "rotor/flow/section_aero.hpp"
@@ -46,16 +45,16 @@ struct HoverBemOptions {
 };
 
 struct BemStation {
-  double x = 0.0;          ///< r/R
-  double lambda = 0.0;     ///< total inflow ratio mu_z + lambda_i
-  double lambda_i = 0.0;   ///< induced inflow ratio
-  double phi = 0.0;        ///< inflow angle [rad]
-  double alpha = 0.0;      ///< angle of attack [rad]
+  double x = 0.0;         ///< r/R
+  double lambda = 0.0;    ///< total inflow ratio mu_z + lambda_i
+  double lambda_i = 0.0;  ///< induced inflow ratio
+  double phi = 0.0;       ///< inflow angle [rad]
+  double alpha = 0.0;     ///< angle of attack [rad]
   double mach = 0.0;
-  double tip_loss = 1.0;   ///< combined Prandtl factor F (tip x root)
+  double tip_loss = 1.0;  ///< combined Prandtl factor F (tip x root)
   AirfoilCoefficients coefficients{};
-  double dct_dx = 0.0;     ///< dC_T/dx
-  double dcq_dx = 0.0;     ///< dC_Q/dx
+  double dct_dx = 0.0;  ///< dC_T/dx
+  double dcq_dx = 0.0;  ///< dC_Q/dx
   bool converged = false;
 };
 

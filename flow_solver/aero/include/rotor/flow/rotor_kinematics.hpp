@@ -28,17 +28,16 @@ inline constexpr double kRotorAeroPi = 3.14159265358979323846;
 
 /// Sea-level defaults of data/model_rotor.md.
 struct Atmosphere {
-  double density = 1.225;           ///< [kg/m^3]
-  double speed_of_sound = 340.29;   ///< [m/s]
+  double density = 1.225;          ///< [kg/m^3]
+  double speed_of_sound = 340.29;  ///< [m/s]
 };
 
 /// Blade geometry, equal for all blades.
 struct RotorGeometry {
   int blade_count = 2;
-  double radius = 1.0;        ///< R [m]
-  double chord = 0.1;         ///< uniform chord [m] (used when chord_distribution is empty)
-  double root_cutout = 0.0;   ///< x = r/R where the lifting blade starts (informational; stations decide)
-  double precone = 0.0;       ///< beta_p [rad], blade axis tilted up from the hub plane
+  double radius = 1.0;   ///< R [m]
+  double chord = 0.1;    ///< uniform chord [m] (used when chord_distribution is empty)
+  double precone = 0.0;  ///< beta_p [rad], blade axis tilted up from the hub plane
   /// Linear twist [rad per unit r/R]: theta_tw(x) = linear_twist (x - 0.75), so theta0 is the collective
   /// at 0.75 R.
   double linear_twist = 0.0;
@@ -77,10 +76,10 @@ struct SectionMotion {
 };
 
 struct SectionVelocity {
-  double u_t = 0.0;    ///< [m/s], see the file comment
-  double u_p = 0.0;    ///< [m/s]
-  double u_r = 0.0;    ///< [m/s]
-  double pitch = 0.0;  ///< total pitch of the chord about x' [rad], nose up, incl. elastic twist
+  double u_t = 0.0;         ///< [m/s], see the file comment
+  double u_p = 0.0;         ///< [m/s]
+  double u_r = 0.0;         ///< [m/s]
+  double pitch = 0.0;       ///< total pitch of the chord about x' [rad], nose up, incl. elastic twist
   double flap_angle = 0.0;  ///< beta = precone + w' [rad] (local frame tilt)
   double lag_angle = 0.0;   ///< zeta = v' [rad]
 

@@ -47,8 +47,7 @@ RotorLoads rotor_loads(std::span<const BladeLoadIntegrals> blades, std::span<con
                        double radius, double density);
 
 /// Rotor coefficients from dimensional totals.
-RotorLoads rotor_loads_from_totals(double thrust, double torque, double omega, double radius,
-                                   double density);
+RotorLoads rotor_loads_from_totals(double thrust, double torque, double omega, double radius, double density);
 
 /// Convenience: loads of a whole rotor of identical blades, evaluated from blade_element_loads at the
 /// given stations and blade azimuths psi_b = psi + 2 pi b / N_b, with the induced inflow supplied as

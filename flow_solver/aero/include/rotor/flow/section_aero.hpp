@@ -65,9 +65,9 @@ struct AirfoilModel {
 struct BladeElementLoads {
   double fx = 0.0, fy = 0.0, fz = 0.0;  ///< force per unit span, hub rotating frame [N/m]
   double mx = 0.0, my = 0.0, mz = 0.0;  ///< moment per unit span about the elastic axis, hub frame [N m/m]
-  double lift = 0.0;          ///< per unit span [N/m], along the lift direction of the model
-  double drag = 0.0;          ///< per unit span [N/m], along the relative air velocity
-  double pitching_moment = 0.0;  ///< about the elastic axis, nose up [N m/m]
+  double lift = 0.0;                    ///< per unit span [N/m], along the lift direction of the model
+  double drag = 0.0;                    ///< per unit span [N/m], along the relative air velocity
+  double pitching_moment = 0.0;         ///< about the elastic axis, nose up [N m/m]
   double alpha = 0.0;  ///< angle of attack used by the model [rad] (from the TE in reverse flow)
   double mach = 0.0;
   double dynamic_pressure = 0.0;  ///< 1/2 rho (U_T^2 + U_P^2) [Pa]
