@@ -154,3 +154,30 @@ TEST(SectionAero, ElasticTwistAndFlapRateChangeTheLiftThroughTheAngleOfAttack) {
   EXPECT_NEAR(l2.alpha, 5 * kDeg - std::atan2(4.0, op.omega * r), 1e-12);
   EXPECT_LT(l2.fz, l0.fz);  // flapping up is damped aerodynamically
 }
+
+TEST(SectionAero, ReverseFlowCircleAtMu025LiftsDownOnTheRetreatingBladeRoot) {
+  // Chain kinematics -> loads at mu = 0.25, 5 deg collective, no inflow: inside the reverse-flow circle
+  // (psi = 270 deg, x = 0.1) the positive pitch lifts downward; just outside it (x = 0.4) upward; the
+  // same inboard station on the advancing side (psi = 90 deg) lifts upward.
+  RotorGeometry g;
+  g.radius = 2.437;
+  g.chord = 0.2216;
+  OperatingState op;
+  op.omega = 83.78;
+  op.mu = 0.25;
+  op.theta0 = 5 * kDeg;
+  const Atmosphere air;
+  const AirfoilModel m;
+  auto fz = [&](double x, double psi) {
+    return blade_element_loads(section_velocity(g, op, x * g.radius, psi), g.chord, m, air).fz;
+  };
+  EXPECT_LT(fz(0.1, 1.5 * kRotorAeroPi), 0.0);
+  EXPECT_GT(fz(0.4, 1.5 * kRotorAeroPi), 0.0);
+  EXPECT_GT(fz(0.1, 0.5 * kRotorAeroPi), 0.0);
+  // lag slope: the radial flow at psi = 0 adds U_R v' to the tangential speed of a leading blade
+  SectionMotion lead;
+  lead.lag_slope = 0.01;
+  const double vt = op.omega * g.radius;
+  EXPECT_NEAR(section_velocity(g, op, 1.5, 0.0, lead).u_t,
+              op.omega * 1.5 * std::cos(0.01) + 0.25 * vt * std::sin(0.01), 1e-9);
+}
