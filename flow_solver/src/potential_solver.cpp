@@ -37,6 +37,13 @@ T diff(const std::vector<T>& f, const Grid& g, int i, int j, int k, int d) {
   return (at(0) * 3.0 - at(-1) * 4.0 + at(-2)) * 0.5;
 }
 
+// softplus_e(x) = e log(1 + exp(x / e)), overflow-safe; -> max(0, x) as e -> 0.
+double softplus(double x, double e) {
+  if (e <= 0) return std::max(0.0, x);
+  const double z = x / e;
+  return z > 30 ? x : (z < -30 ? e * std::exp(z) : e * std::log1p(std::exp(z)));
+}
+
 // Thomas algorithm, in place on r. a: sub, b: diag, c: super.
 void thomas(std::vector<double>& a, std::vector<double>& b, std::vector<double>& c, std::vector<double>& r, int n) {
   for (int m = 1; m < n; ++m) {
@@ -228,6 +235,16 @@ void PotentialSolver::set_grid_positions(const std::vector<Vec3>& x_next) {
   compute_metrics();
   compute_frame_terms();
   grid_moving_ = true;
+}
+
+// Holst-Ballhaus switch nu = min(1, max(0, C (1 - Mc^2/M^2))), with both corners rounded over a width
+// switch_smoothing (softplus / soft-min): the sharp corners make the discrete residual non-differentiable
+// at M = Mc and Newton stalls on nodes that flip on and off (M 0.80 / 1.25 deg).
+double PotentialSolver::switch_nu(double M2, double M2c) const {
+  if (!(M2 > 0)) return 0.0;
+  const double e = opt_.switch_smoothing;
+  const double a = softplus(opt_.nu_c * (1.0 - M2c / M2), e);
+  return a - softplus(a - 1.0, e);
 }
 
 Vec3 PotentialSolver::node_gradient(std::size_t n) const {
@@ -428,7 +445,7 @@ void PotentialSolver::compute_density(bool steady) {
         a2_[n] = arg;
         rho_[n] = arg * arg * std::sqrt(arg);  // arg^(1/(gamma-1)) = arg^2.5
         const double M2 = dot(q, q) / arg;
-        nu_[n] = M2 > M2c ? std::min(1.0, opt_.nu_c * (1.0 - M2c / M2)) : 0.0;
+        nu_[n] = switch_nu(M2, M2c);
         const Vec3 qr = q - g.xdot[n];
         uc_[0][n] = dot(s0_[n], qr) / vol_geo_[n];
         uc_[1][n] = dot(s1_[n], qr) / vol_geo_[n];

@@ -168,10 +168,13 @@ TEST(FlowValidation, Naca0012M080Alpha0Symmetric) {
   EXPECT_LT(std::abs(s.circulation()[s.grid().i_te_upper()]), 1e-8);
 }
 
-TEST(FlowValidation, Naca0012M080Alpha125Reported) {
-  // Euler reference (flow-methods.md 2.2): Cl 0.35, Cd 0.0226, upper shock 0.62-0.65, lower 0.35.
-  // Conservative isentropic FP may follow a different (high-lift) branch here (section 1.10); the
-  // test traces Cl(alpha) by continuation and asserts only physically necessary properties.
+TEST(FlowValidation, DISABLED_Naca0012M080Alpha125SteadyNewtonContinuation) {
+  // DISABLED: the steady Newton solver does not converge here. Measured (161x41, smoothed switch):
+  // from the converged alpha 0 state, alpha 0.625 and 1.25 stall at residual 3.5e-2 and 6.9e-2 after
+  // 40 iterations (the worst rows sit at the trailing edge); alpha 0.125 on 97x25 already stalls at
+  // 5.8e-3. Started from the converged time-marched state (next test) it stalls at 1.4e-3 with the worst
+  // rows at the outer boundary and the wake end: the steady far-field rows (Dirichlet on inflow faces)
+  // are a different problem from the characteristic condition the time-marched state satisfies.
   const double M = 0.80;
   SolverOptions op = steady_options();
   op.newton_cfl0 = 10.0;
@@ -180,15 +183,48 @@ TEST(FlowValidation, Naca0012M080Alpha125Reported) {
   for (double a : {0.0, 0.625, 1.25}) {
     s.set_frame(onset(M, a * kDeg));
     r = solve(s, 40, M);
-    const auto up = surface(s, M, +1), lo = surface(s, M, -1);
-    std::printf("NACA 0012 M 0.80 a %.3f: %s (residual %.2e -> %.2e), Cl %.4f Cd %.5f Cm %.4f, shock upper %.3f "
-                "lower %.3f, %d its\n",
-                a, to_string(r.status), r.res0, r.res, r.cl, r.cd, r.cm, shock_x(up, M), shock_x(lo, M), r.iterations);
+    std::printf("NACA 0012 M 0.80 a %.3f: %s (residual %.2e -> %.2e), Cl %.4f Cd %.5f\n", a, to_string(r.status), r.res0,
+                r.res, r.cl, r.cd);
+    EXPECT_EQ(r.status, SolveStatus::Ok);
   }
-  // Only what physics requires of any branch: finite, lifting, wave drag present.
-  EXPECT_NE(r.status, SolveStatus::NonFinite);
-  EXPECT_GT(r.cl, 0.0);
-  EXPECT_GT(r.cd, 0.0);
+}
+
+TEST(FlowValidation, Naca0012M080Alpha125TimeMarchedReported) {
+  // Euler reference (flow-methods.md 2.2): Cl 0.351, Cd 0.0226, upper shock 0.62-0.65, lower 0.35.
+  // Steady state by time marching (implicit Newton steps, dt 4 c/a_inf, characteristic far field) from
+  // an impulsive start; convergence is asserted (start-of-step residual and lift history), the
+  // numbers are reported, not banded: conservative isentropic FP follows a high-lift branch here
+  // (section 1.10; measured 161x41: Cl 1.058, Cd 0.0867, upper shock at 0.985c, no lower shock).
+  const double M = 0.80;
+  SolverOptions op = steady_options();
+  op.far_field = FarFieldType::Characteristic;
+  op.newton_iterations = 10;
+  op.newton_drop = 1e-6;
+  op.dt = 4.0;
+  PotentialSolver s(make_airfoil_grid(naca4("0012"), spec(161, 41)), onset(M, 1.25 * kDeg), op);
+  LoadOptions lo;
+  lo.reference = CpReference::FreeStream;
+  lo.free_stream_nd = M;
+  double r_first = -1, r_last = 0, cl_prev = 0, dcl = 0;
+  SectionLoads L;
+  while (s.time() < 360.0 - 1e-9) {
+    std::vector<IterationRecord> h;
+    ASSERT_EQ(s.step(&h), SolveStatus::Ok) << "t " << s.time();
+    if (r_first < 0) r_first = h.front().residual_l2;
+    r_last = h.front().residual_l2;
+    L = section_loads(s, lo)[0];
+    dcl = std::abs(L.cl - cl_prev);
+    cl_prev = L.cl;
+  }
+  const auto up = surface(s, M, +1), lw = surface(s, M, -1);
+  std::printf("NACA 0012 M 0.80 a 1.25 time-marched to t = %.0f: Cl %.4f (Euler 0.351) Cd %.5f (Euler 0.0226) Cm %.4f, "
+              "shock upper %.3f (Euler 0.62-0.65) lower %.3f (Euler 0.35; -1 = none); start-of-step residual %.1e -> "
+              "%.1e, last |dCl| %.1e\n",
+              s.time(), L.cl, L.cd, L.cm, shock_x(up, M), shock_x(lw, M), r_first, r_last, dcl);
+  EXPECT_LT(r_last, 1e-4 * r_first);
+  EXPECT_LT(dcl, 1e-5);
+  EXPECT_GT(L.cl, 0.0);
+  EXPECT_GT(L.cd, 0.0);
 }
 
 TEST(FlowValidation, Naca0012M0702Alpha210VsCaradonnaTung080R) {

@@ -62,6 +62,9 @@ struct SolverOptions {
   double nu_c = 1.5;            ///< artificial density coefficient C
   double mach_c = 0.95;         ///< switching Mach number M_c
   bool bias_span = true;        ///< also bias density in zeta (3-D)
+  /// Width over which the corners of the switch nu = min(1, max(0, C (1 - Mc^2/M^2))) are rounded
+  /// (softplus); 0 gives the sharp switch, on which Newton stalls at nodes with M ~ Mc.
+  double switch_smoothing = 0.01;
   double steady_dt_min = 0.05;  ///< pseudo time step cycle (steady mode), geometric
   double steady_dt_max = 20.0;
   int steady_cycle = 8;
@@ -141,6 +144,7 @@ class PotentialSolver {
   double phi_far(std::size_t n) const;
   double far_field_value(std::size_t b, std::size_t c, bool steady) const;
   double far_field_weight(std::size_t b, std::size_t c, bool steady) const;
+  double switch_nu(double M2, double M2c) const;
   /// (boundary node, inward neighbour) pairs of the far-field boundaries.
   std::vector<std::pair<std::size_t, std::size_t>> far_field_pairs() const;
   SolveStatus solve_steady_newton(int max_iterations, double tolerance, std::vector<IterationRecord>* history);
@@ -176,7 +180,8 @@ class PotentialSolver {
   std::vector<double> gamma_src_, gamma_w_;  // Newton step: frozen wake-convection weights
   std::vector<double> mass_cur_;
   std::vector<Vec3> grad_;  // node gradient of Phi (last density evaluation)
-  std::vector<double> held_;  // Newton: values of held (Fixed) nodes at the start of the solve
+  std::vector<double> held_;
+  std::vector<double> nu_frozen_;  // Newton Jacobian: switch held at the base state (empty: live)  // Newton: values of held (Fixed) nodes at the start of the solve
   struct NewtonCache;
   std::shared_ptr<NewtonCache> ncache_;  // 2-D Newton: colouring and last factorised Jacobian
   bool have_nm1_ = false;
