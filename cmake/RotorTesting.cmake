@@ -23,15 +23,13 @@ function(rotor_add_gtest)
     ENVIRONMENT "CYCLONEDDS_URI=file://${ROTOR_TEST_DDS_CONFIG};ROTOR_DDS_DOMAIN=${domain}")
 endfunction()
 
-# Adds every <dir>/<component>/CMakeLists.txt, skipping the components that are switched off.
+# Adds every <dir>/<component>/CMakeLists.txt whose library rotor::<component> is part of this build
+# (components switched off, or not built yet, have their tests skipped).
 function(rotor_add_component_dirs dir)
   file(GLOB parts LIST_DIRECTORIES true "${dir}/*")
   foreach(p ${parts})
     get_filename_component(component ${p} NAME)
-    if((component STREQUAL "structure" AND NOT ROTOR_WITH_STRUCTURE) OR (component STREQUAL "flow" AND NOT ROTOR_WITH_FLOW))
-      continue()
-    endif()
-    if(IS_DIRECTORY ${p} AND EXISTS ${p}/CMakeLists.txt)
+    if(IS_DIRECTORY ${p} AND EXISTS ${p}/CMakeLists.txt AND TARGET rotor::${component})
       add_subdirectory(${p})
     endif()
   endforeach()

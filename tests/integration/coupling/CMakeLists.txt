@@ -8,6 +8,6 @@ add_test(NAME TwoHostsInNetworkNamespaces
 set_tests_properties(TwoHostsInNetworkNamespaces PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
   ENVIRONMENT "ROTOR_DDS_DOMAIN=9")
 add_test(NAME ExternalStructureAgainstTheInstalledPackage
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_external_structure.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_external_structure.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} "${SANITIZER}")
 set_tests_properties(ExternalStructureAgainstTheInstalledPackage PROPERTIES LABELS integration TIMEOUT 300
   ENVIRONMENT "CYCLONEDDS_URI=file://${ROTOR_TEST_DDS_CONFIG};ROTOR_DDS_DOMAIN=10")

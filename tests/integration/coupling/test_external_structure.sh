@@ -3,14 +3,17 @@
 # tests/external_structure (a rigid flapping blade) against the installed package with find_package, and
 # run it as the structure participant of an installed rotor-run against the mock flow node.
 set -euo pipefail
-build=$1 source_dir=$2
+build=$1 source_dir=$2 sanitizer=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*"; for f in "$work"/*.log "$work"/run/logs/*.log; do [[ -f $f ]] && { echo "== $f"; tail -20 "$f"; }; done; exit 1; }
 
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log" 2>&1 || fail "cmake --install"
+# A sanitized project build needs the outside program built with the same runtime.
+flags=()
+[[ -n $sanitizer ]] && flags=(-DCMAKE_CXX_FLAGS="-fsanitize=$sanitizer" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=$sanitizer")
 cmake -S "$source_dir/tests/external_structure" -B "$work/ext" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || fail "configuring the outside project"
+  -DCMAKE_BUILD_TYPE=Release "${flags[@]}" > "$work/configure.log" 2>&1 || fail "configuring the outside project"
 cmake --build "$work/ext" -j 2 > "$work/build.log" 2>&1 || fail "building the outside project"
 
 # The demo case, with the structure left to the outside code and a hinged blade with a flap spring
