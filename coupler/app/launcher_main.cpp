@@ -134,7 +134,11 @@ struct Plan {
 
 Plan plan_for(const config::Case& c) {
   Plan p;
-  p.flow_program = c.participants().flow() == config::Participants::MOCK_FLOW ? "rotor-mock-flow" : "rotor-flow-node";
+  switch (c.participants().flow()) {
+    case config::Participants::MOCK_FLOW: p.flow_program = "rotor-mock-flow"; break;
+    case config::Participants::FULL_POTENTIAL: p.flow_program = "rotor-flow-node"; break;
+    case config::Participants::BLADE_ELEMENT: p.flow_program = "rotor-blade-element-node"; break;
+  }
   switch (c.participants().structure()) {
     case config::Participants::LINEAR_TEST: p.structure_program = "rotor-test-structure"; break;
     case config::Participants::FE_BEAM: p.structure_program = "rotor-structure-node"; break;

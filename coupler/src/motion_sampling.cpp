@@ -12,6 +12,12 @@ double hermite(double y0, double s0, double y1, double s1, double h, double t) {
   return (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * h * s0 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * h * s1;
 }
 
+// Its derivative d/dr.
+double hermite_slope(double y0, double s0, double y1, double s1, double h, double t) {
+  const double t2 = t * t;
+  return ((6 * t2 - 6 * t) * y0 + (3 * t2 - 4 * t + 1) * h * s0 + (-6 * t2 + 6 * t) * y1 + (3 * t2 - 2 * t) * h * s1) / h;
+}
+
 }  // namespace
 
 MotionSample sample_motion(const BladeMotion& m, double r) {
@@ -32,6 +38,8 @@ MotionSample sample_motion(const BladeMotion& m, double r) {
   s.v = hermite(m.v[a], m.rz[a], m.v[b], m.rz[b], h, t);
   s.dw = hermite(m.dw[a], -m.dry[a], m.dw[b], -m.dry[b], h, t);
   s.dv = hermite(m.dv[a], m.drz[a], m.dv[b], m.drz[b], h, t);
+  s.w_slope = hermite_slope(m.w[a], -m.ry[a], m.w[b], -m.ry[b], h, t);
+  s.v_slope = hermite_slope(m.v[a], m.rz[a], m.v[b], m.rz[b], h, t);
   return s;
 }
 

@@ -11,3 +11,4 @@ target_include_directories(rotor_rotor_aero PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(rotor_rotor_aero PUBLIC cxx_std_20)
 target_link_libraries(rotor_rotor_aero PUBLIC Eigen3::Eigen)
+add_subdirectory(driver)

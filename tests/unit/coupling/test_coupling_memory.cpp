@@ -281,6 +281,8 @@ TEST(MotionSampling, HermiteIsExactForCubicBendingAndLinearForTwist) {
     EXPECT_NEAR(s.w, r * r * r, 1e-12);
     EXPECT_NEAR(s.v, 2 - r * r, 1e-12);
     EXPECT_NEAR(s.twist, 0.1 * r, 1e-12);
+    EXPECT_NEAR(s.w_slope, 3 * r * r, 1e-12);
+    EXPECT_NEAR(s.v_slope, -2 * r, 1e-12);
   }
   EXPECT_DOUBLE_EQ(sample_motion(m, 5.0).w, 27.0);  // held outside
 }

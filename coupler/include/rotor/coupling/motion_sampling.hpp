@@ -11,6 +11,7 @@ struct MotionSample {
   double r = 0;
   double u = 0, v = 0, w = 0, twist = 0;      ///< [m], [rad]
   double du = 0, dv = 0, dw = 0, dtwist = 0;  ///< [m/s], [rad/s]
+  double w_slope = 0, v_slope = 0;            ///< w' = dw/dr, v' = dv/dr [-]
 };
 
 /// @pre m.r_m increasing with at least two stations.
