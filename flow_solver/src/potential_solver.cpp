@@ -67,9 +67,8 @@ PotentialSolver::PotentialSolver(Grid grid, FrameMotion frame, SolverOptions opt
     : g_(std::move(grid)), frame_(frame), opt_(options) {
   if (g_.ni < 3 || g_.nj < 3 || g_.nk < 1 || g_.x.size() != g_.size())
     throw std::invalid_argument("PotentialSolver: grid sizes inconsistent with the coordinate array");
-  if (!g_.two_d)
-    throw std::invalid_argument(
-        "PotentialSolver: 3-D grids are not supported yet (tip-slit fold line); use a 2-D grid");
+  if (!g_.two_d && (g_.nk < 4 || g_.station_r.size() != static_cast<std::size_t>(g_.nk)))
+    throw std::invalid_argument("PotentialSolver: a 3-D grid needs nk >= 4 and station_r per station");
   if (opt_.dt <= 0) throw std::invalid_argument("SolverOptions.dt must be > 0");
   if (opt_.newton_iterations < 1) throw std::invalid_argument("SolverOptions.newton_iterations must be >= 1");
   if (opt_.steady_cycle < 1 || opt_.steady_dt_min <= 0 || opt_.steady_dt_max < opt_.steady_dt_min)
@@ -98,7 +97,7 @@ PotentialSolver::PotentialSolver(Grid grid, FrameMotion frame, SolverOptions opt
   for (int k = 0; k < g_.nk; ++k)
     for (int j = 0; j < g_.nj; ++j)
       for (int i = 0; i < g_.ni; ++i)
-        if (!(vol_geo_[g_.idx(i, j, k)] > 0.0))
+        if (!is_fold(i, j, k) && !(vol_geo_[g_.idx(i, j, k)] > 0.0))
           throw std::invalid_argument("PotentialSolver: grid is folded or left-handed at (i,j,k) = (" +
                                       std::to_string(i) + "," + std::to_string(j) + "," + std::to_string(k) +
                                       "); (xi, eta, zeta) must be right-handed");
@@ -108,8 +107,27 @@ PotentialSolver::PotentialSolver(Grid grid, FrameMotion frame, SolverOptions opt
   phi_n_ = phi_nm1_ = phi_;
 }
 
+// Leading-edge fold of the collapsed tip slit (C-H grid beyond the tip): the wall line folds back onto
+// itself, so the node has no cell (xi and eta differences vanish). It is not solved; its value, gradient
+// and density are the averages of the two slit nodes next to it (zero-thickness continuation).
+// Status: the blade-grid solve on top of this still diverges (see the flow report / test_3d.cpp).
+bool PotentialSolver::is_fold(int i, int j, int k) const {
+  return j == 0 && g_.n_wake > 0 && g_.partner.size() == static_cast<std::size_t>(g_.ni) && g_.partner[i] == i &&
+         g_.jmin[g_.sidx(i, k)] == JminType::Cut;
+}
+
+void PotentialSolver::interpolate_fold_nodes() {
+  const Grid& g = g_;
+  for (int k = 0; k < g.nk; ++k) {
+    const int i = g.ni / 2;
+    if (!is_fold(i, 0, k)) continue;
+    phi_[g.idx(i, 0, k)] = 0.5 * (phi_[g.idx(i - 1, 0, k)] + phi_[g.idx(i + 1, 0, k)]);
+  }
+}
+
 bool PotentialSolver::solved(int i, int j, int k) const {
   if (i <= 0 || i >= g_.ni - 1 || j < 0 || j >= g_.nj - 1) return false;
+  if (j == 0 && dims_ == 3 && is_fold(i, j, k)) return false;
   if (dims_ == 3 && (k <= 0 || k >= g_.nk - 1)) return false;
   if (j == 0 && g_.jmin[g_.sidx(i, k)] == JminType::Fixed) return false;
   return true;
@@ -361,6 +379,7 @@ double PotentialSolver::phi_far(std::size_t n) const {
 // Value a far-field node b should take, with c its inward neighbour along the grid line.
 double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool steady) const {
   const Grid& g = g_;
+  if (dims_ == 3 && b < g.idx(0, 0, 1) && c >= g.idx(0, -1, 1)) return phi_[c];  // root: dPhi/dr = 0
   const double fb = phi_far(b), fc = phi_far(c);
   if (opt_.far_field == FarFieldType::Dirichlet) return fb;
   Vec3 nvec = g.x[b] - g.x[c];
@@ -386,8 +405,9 @@ double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool stead
 
 // Sensitivity d(far_field_value)/d(Phi_c) of the boundary value to its inward neighbour.
 double PotentialSolver::far_field_weight(std::size_t b, std::size_t c, bool steady) const {
-  if (opt_.far_field == FarFieldType::Dirichlet) return 0.0;
   const Grid& g = g_;
+  if (dims_ == 3 && b < g.idx(0, 0, 1) && c >= g.idx(0, -1, 1)) return 1.0;  // root: dPhi/dr = 0
+  if (opt_.far_field == FarFieldType::Dirichlet) return 0.0;
   Vec3 nvec = g.x[b] - g.x[c];
   const double dn = norm(nvec);
   nvec *= 1.0 / dn;
@@ -409,6 +429,12 @@ std::vector<std::pair<std::size_t, std::size_t>> PotentialSolver::far_field_pair
     }
     for (int i = 1; i < g.ni - 1; ++i) out.emplace_back(g.idx(i, g.nj - 1, k), g.idx(i, g.nj - 2, k));
   }
+  if (dims_ == 3)
+    for (int j = 0; j < g.nj - 1; ++j)
+      for (int i = 1; i < g.ni - 1; ++i) {
+        out.emplace_back(g.idx(i, j, 0), g.idx(i, j, 1));                       // root plane
+        out.emplace_back(g.idx(i, j, g.nk - 1), g.idx(i, j, g.nk - 2));         // outer radial plane
+      }
   return out;
 }
 
@@ -432,7 +458,9 @@ void PotentialSolver::compute_density(bool steady) {
     for (int j = 0; j < g.nj; ++j)
       for (int i = 0; i < g.ni; ++i) {
         const std::size_t n = g.idx(i, j, k);
-        const Vec3 grad = node_gradient(n);
+        const bool fold = j == 0 && dims_ == 3 && is_fold(i, j, k);
+        const Vec3 grad = fold ? 0.5 * (node_gradient(g.idx(i - 1, 0, k)) + node_gradient(g.idx(i + 1, 0, k)))
+                               : node_gradient(n);
         grad_[n] = grad;
         const Vec3 vf = frame_.at(g.x[n]);
         const Vec3 q = grad - vf;
@@ -447,6 +475,7 @@ void PotentialSolver::compute_density(bool steady) {
         const double M2 = dot(q, q) / arg;
         nu_[n] = switch_nu(M2, M2c);
         const Vec3 qr = q - g.xdot[n];
+        if (fold) { uc_[0][n] = uc_[1][n] = uc_[2][n] = 0.0; continue; }
         uc_[0][n] = dot(s0_[n], qr) / vol_geo_[n];
         uc_[1][n] = dot(s1_[n], qr) / vol_geo_[n];
         uc_[2][n] = dims_ == 2 ? 0.0 : dot(s2_[n], qr) / vol_geo_[n];
@@ -464,6 +493,7 @@ void PotentialSolver::compute_density(bool steady) {
 void PotentialSolver::refresh() {
   update_circulation(true);
   enforce_cut_jumps();
+  interpolate_fold_nodes();
   update_ghost_phi();
   compute_density(true);
   mass_cur_.assign(g_.size(), 0.0);
@@ -562,10 +592,10 @@ void PotentialSolver::factor_and_solve(double dtau, bool steady) {
   // in the sweep, reset afterwards) made the row next to the outer boundary the worst residual and
   // stalled the sub-iterations at rotor time steps.
   std::vector<double> bw(g.size(), 0.0), bdef(g.size(), 0.0);
-  std::vector<char> isb(g.size(), 0);
+  std::vector<std::size_t> bpart(g.size(), static_cast<std::size_t>(-1));
   if (opt_.far_field != FarFieldType::Fixed)
     for (const auto& [b, c] : far_field_pairs()) {
-      isb[b] = 1;
+      bpart[b] = c;
       bw[b] = far_field_weight(b, c, steady);
       bdef[b] = far_field_value(b, c, steady) - phi_[b];
     }
@@ -599,11 +629,14 @@ void PotentialSolver::factor_and_solve(double dtau, bool steady) {
             if (!solved(i, j, k)) {
               A[m] = 0; B[m] = 1; C[m] = 0;
               // boundary row of this line direction: the inward neighbour is the next/previous node
-              const bool end_lo = d == 0 && i == 0;
-              const bool end_hi = (d == 0 && i == g.ni - 1) || (d == 1 && j == g.nj - 1 && i > 0 && i < g.ni - 1);
-              if (isb[n] && (end_lo || end_hi) && len > 1) {
+              const bool end_lo = m == 0 && len > 1;
+              const bool end_hi = m == len - 1 && len > 1;
+              if (end_lo && bpart[n] == g.idx(i + (d == 0), j + (d == 1), k + (d == 2))) {
                 R[m] = bdef[n];
-                if (end_lo) C[m] = -bw[n]; else A[m] = -bw[n];
+                C[m] = -bw[n];
+              } else if (end_hi && bpart[n] == g.idx(i - (d == 0), j - (d == 1), k - (d == 2))) {
+                R[m] = bdef[n];
+                A[m] = -bw[n];
               }
               continue;
             }
@@ -637,6 +670,7 @@ void PotentialSolver::project(bool steady) {
   apply_boundary_conditions(steady);
   update_circulation(steady);
   enforce_cut_jumps();
+  interpolate_fold_nodes();
   update_ghost_phi();
 }
 
@@ -688,10 +722,7 @@ SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, 
           }
     rec.dphi_max = dmax;
     if (history) history->push_back(rec);
-    apply_boundary_conditions(true);
-    update_circulation(true);
-    enforce_cut_jumps();
-    update_ghost_phi();
+    project(true);
   }
   rec = IterationRecord{};
   const double r = evaluate_residual(true, rec);

@@ -82,6 +82,6 @@ TEST(FlowGrid, BladeGridStationsAndTipSlit) {
   // twist is a nose-up rotation of the section about the pitch axis
   const Vec3 le = g.x[g.idx(g.ni / 2, 0, 0)];
   EXPECT_NEAR(std::atan2(le.z, le.y), 0.1 - 0.01 * 1.0, 1e-9);
-  // the solver core does not take 3-D grids yet, and says so
-  EXPECT_THROW(PotentialSolver(g, FrameMotion{}, SolverOptions{}), std::invalid_argument);
+  // the solver accepts the C-H grid (the tip-slit fold node has no cell and is interpolated)
+  EXPECT_NO_THROW(PotentialSolver(g, FrameMotion{}, SolverOptions{}));
 }

@@ -13,8 +13,13 @@
 // conservation law volume make Phi = 0, rho = 1 an exact discrete solution on any moving grid.
 // Holst-Ballhaus artificial density switched on the RELATIVE Mach number. Time-linearised density,
 // approximate factorisation (xi, eta [, zeta] tridiagonal sweeps) with upwinded convective terms, Newton
-// sub-iterations on the unfactored residual N (BDF1 or BDF2). Steady mode: same factors, no time term,
-// cycled pseudo time steps.
+// sub-iterations on the unfactored residual N (BDF1 or BDF2), Anderson-accelerated. In 2-D the implicit
+// step is by default solved by Newton instead (StepMethod::Newton: coloured FD Jacobian, sparse LU,
+// re-used across steps), which converges at any dt. Steady mode: 2-D Newton with pseudo-transient
+// continuation, or the AF factors with cycled pseudo time steps.
+// 3-D status: grids are accepted (C-H blade grid: root plane dPhi/dr = 0, far field on the outer radial
+// plane, interpolated tip-slit fold); the null test is exact and the AF converges on smooth stacked
+// grids, but the AF diverges on the blade grid and on exactly parallel planes (open).
 //
 // Call sequence:
 //   PotentialSolver s(grid, frame, options);
@@ -141,6 +146,8 @@ class PotentialSolver {
   void factor_and_solve(double dtau, bool steady);
   Vec3 node_gradient(std::size_t n) const;
   bool solved(int i, int j, int k) const;
+  bool is_fold(int i, int j, int k) const;
+  void interpolate_fold_nodes();
   double phi_far(std::size_t n) const;
   double far_field_value(std::size_t b, std::size_t c, bool steady) const;
   double far_field_weight(std::size_t b, std::size_t c, bool steady) const;
