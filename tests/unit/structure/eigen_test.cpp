@@ -20,6 +20,13 @@ BladeDefinition mr1_like(double rpm, int elements) {
 
 class ShiftInvert : public ::testing::TestWithParam<ShiftInvertBackend> {};
 
+}  // namespace
+// Short parameter text in test listings (ctest names); found by argument-dependent lookup.
+void PrintTo(ShiftInvertBackend b, std::ostream* os) {
+  *os << (b == ShiftInvertBackend::kCholmodLDLT ? "CholmodLDLT" : "SimplicialLDLT");
+}
+namespace {
+
 TEST_P(ShiftInvert, AgreesWithDenseReference) {
   const BeamModel model(mr1_like(1000.0, 20), test::no_coriolis());
   const StructuralMatrices m = model.assemble(Eigen::VectorXd::Zero(model.num_dofs()));
@@ -69,8 +76,11 @@ TEST_P(ShiftInvert, SingularStiffnessWithNegativeShift) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ShiftInvert,
-                         ::testing::Values(ShiftInvertBackend::kCholmodLDLT,
-                                           ShiftInvertBackend::kSimplicialLDLT));
+                         ::testing::Values(ShiftInvertBackend::kCholmodLDLT, ShiftInvertBackend::kSimplicialLDLT),
+                         [](const ::testing::TestParamInfo<ShiftInvertBackend>& i) {
+                           return i.param == ShiftInvertBackend::kCholmodLDLT ? std::string("CholmodLDLT")
+                                                                              : std::string("SimplicialLDLT");
+                         });
 
 // modal_analysis gives the same classified table from either path.
 TEST(Modal, DenseAndSparseClassifyTheSame) {

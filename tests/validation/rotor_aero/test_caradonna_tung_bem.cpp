@@ -37,6 +37,8 @@ struct CtCase {
   std::vector<double> x_cl;  // stations with printed section C_L
   std::vector<double> cl_measured;
 };
+// Short parameter text in test listings (ctest names).
+void PrintTo(const CtCase& c, std::ostream* os) { *os << c.name; }
 
 // cosine-clustered stations toward the tip, from the root x0 to 1
 std::vector<double> stations(double x0, int n) {
