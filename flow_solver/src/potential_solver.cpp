@@ -649,7 +649,7 @@ void PotentialSolver::factor_and_solve(double dtau, bool steady) {
               if (t == JminType::Wall) { cp *= 2.0; cm = 0.0; }
               else lag_lower = true;  // cut: neighbour across the cut lagged
             }
-            const double U = dtau * uc_[d][n];
+            const double U = opt_.af_convection ? dtau * uc_[d][n] : 0.0;
             double a = -cm, b = 1.0 + cm + cp, c = -cp;
             if (U > 0) { a -= U; b += U; } else { c += U; b -= U; }
             if (lag_lower) a = 0.0;

@@ -134,22 +134,32 @@ TEST(Flow3D, AfPseudoTimeConvergesAndDoesNotDependOnThreadCount) {
   for (std::size_t n = 0; n < g.size(); ++n) ASSERT_EQ(phi[0][n], phi[1][n]) << "node " << n;  // bitwise
 }
 
-TEST(Flow3D, DISABLED_AfPseudoTimeOnParallelPlanes) {
-  // DISABLED, measured failure: the same linear problem on exactly parallel planes (shift 0, no
-  // wiggle) does not converge: residual 2.9 -> 12 after 200 pseudo steps (dt 0.05..2), and it also
-  // fails with dt_max 0.5 (2.9 -> 77) and 1.0. The discrete residual of the exact solution is zero
-  // (previous test), so the 3-D AF operator (zeta factor / cross terms) is at fault. Open.
+TEST(Flow3D, AfPseudoTimeOnParallelPlanesNeedsFactorsWithoutConvection) {
+  // The same linear problem on exactly parallel planes (shift 0, no wiggle). With the convective terms
+  // dtau U_k delta_k in the three factors the pseudo-time iteration does not converge (measured:
+  // residual 2.9 -> 12 after 200 steps with dt 0.05..2, 2.9 -> 195 with dt_max 0.1; it converges when
+  // the velocities are scaled down by 1e-4), i.e. the 3-factor product of the upwind convection
+  // operators is the unstable part. Without them (af_convection = false) it converges.
   const Grid g = stacked_grid(13, 11, 9, 0.0, 0.0);
-  PotentialSolver s(g, FrameMotion{}, pseudo_time_options());
-  set_linear_boundary(s);
-  EXPECT_EQ(s.solve_steady(200, 1e-10), SolveStatus::Ok);
+  for (bool conv : {true, false}) {
+    SolverOptions op = pseudo_time_options();
+    op.af_convection = conv;
+    PotentialSolver s(g, FrameMotion{}, op);
+    set_linear_boundary(s);
+    std::vector<IterationRecord> h;
+    const SolveStatus st = s.solve_steady(200, 1e-10, &h);
+    std::printf("parallel planes, af_convection %d: %s, residual %.2e -> %.2e\n", conv, to_string(st),
+                h.front().residual_l2, h.back().residual_l2);
+    if (conv) EXPECT_NE(st, SolveStatus::Ok);  // documents the instability; flip when fixed
+    else EXPECT_EQ(st, SolveStatus::Ok);
+  }
 }
 
 TEST(Flow3D, DISABLED_NonLiftingHoverOnBladeGrid) {
   // DISABLED, measured failure: NACA 0012, untwisted, zero pitch, AR 6 (r_tip 6 chords), hover at
   // M_tip 0.3, 65x17x20 C-H grid. The first AF sub-iteration raises the residual from 2.5 to ~2e2
-  // (dt 0.25 and 0.02 alike) with the worst node just ahead of the slit leading edge at the first
-  // station beyond the tip; the run diverges after 6-9 steps. Expected when fixed: cl ~ 0 at every
+  // (dt 0.25 and 0.02 alike, with or without af_convection) with the worst node just ahead of the slit
+  // leading edge at the first station beyond the tip; the run diverges after 6-11 steps. Expected when fixed: cl ~ 0 at every
   // station (symmetry) and mid-span Cp close to the 2-D section at the local Mach number.
   BladeGridSpec bs;
   bs.section.ni = 65;

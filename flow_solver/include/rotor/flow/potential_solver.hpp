@@ -18,8 +18,8 @@
 // re-used across steps), which converges at any dt. Steady mode: 2-D Newton with pseudo-transient
 // continuation, or the AF factors with cycled pseudo time steps.
 // 3-D status: grids are accepted (C-H blade grid: root plane dPhi/dr = 0, far field on the outer radial
-// plane, interpolated tip-slit fold); the null test is exact and the AF converges on smooth stacked
-// grids, but the AF diverges on the blade grid and on exactly parallel planes (open).
+// plane, interpolated tip-slit fold); the null test is exact and the AF converges on stacked grids
+// (on exactly parallel planes only with af_convection = false), but diverges on the blade grid (open).
 //
 // Call sequence:
 //   PotentialSolver s(grid, frame, options);
@@ -64,6 +64,10 @@ struct SolverOptions {
   /// Anderson acceleration depth of the sub-iterations (0: plain AF sub-iterations), see anderson.hpp.
   int anderson_depth = 8;
   StepMethod step_method = StepMethod::Newton;
+  /// Keep the convective terms dtau U_k delta_k (from the time-linearised density) in the AF factors.
+  /// In 3-D the three-factor product of these terms makes the pseudo-time iteration diverge on some
+  /// grids (exactly parallel planes with a uniform gradient, test_3d.cpp); without them it converges.
+  bool af_convection = true;
   double nu_c = 1.5;            ///< artificial density coefficient C
   double mach_c = 0.95;         ///< switching Mach number M_c
   bool bias_span = true;        ///< also bias density in zeta (3-D)
