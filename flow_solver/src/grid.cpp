@@ -99,7 +99,12 @@ std::vector<P2> c_plane(const SectionShape& shape, const CGridSpec& sp, double t
   for (int s = 0; s < ns; ++s) {
     const double t = static_cast<double>(s) / (ns - 1);
     const double h = 1e-6;
-    const P2 a = at(std::max(0.0, t - h)), b = at(std::min(1.0, t + h));
+    // Normals of the full-thickness section for every thickness scale: the collapsed tip slit then
+    // keeps the blade planes' j-line directions (a flat slit's own normal is vertical everywhere and
+    // undefined at its leading edge, which folded the cells ahead of the slit LE).
+    auto [aX, aZ] = shape(std::max(0.0, t - h));
+    auto [bX, bZ] = shape(std::min(1.0, t + h));
+    const P2 a{aX, aZ}, b{bX, bZ};
     double tx = b.X - a.X, tz = b.Z - a.Z;
     double ln = std::hypot(tx, tz);
     if (ln < 1e-300) { tx = -1.0; tz = 0.0; ln = 1.0; }

@@ -110,7 +110,7 @@ PotentialSolver::PotentialSolver(Grid grid, FrameMotion frame, SolverOptions opt
 // Leading-edge fold of the collapsed tip slit (C-H grid beyond the tip): the wall line folds back onto
 // itself, so the node has no cell (xi and eta differences vanish). It is not solved; its value, gradient
 // and density are the averages of the two slit nodes next to it (zero-thickness continuation).
-// Status: the blade-grid solve on top of this still diverges (see the flow report / test_3d.cpp).
+
 bool PotentialSolver::is_fold(int i, int j, int k) const {
   return j == 0 && g_.n_wake > 0 && g_.partner.size() == static_cast<std::size_t>(g_.ni) && g_.partner[i] == i &&
          g_.jmin[g_.sidx(i, k)] == JminType::Cut;

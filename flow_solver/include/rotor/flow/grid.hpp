@@ -105,8 +105,9 @@ struct BladeGridSpec {
 
 /// 3-D C-H grid: C grids in planes x = r, H across the span. Beyond the tip the section collapses to
 /// a slit (Cut nodes with zero jump) so the tip is closed. PotentialSolver accepts it (the slit's
-/// leading-edge fold node is interpolated, root plane dPhi/dr = 0, outer radial plane far field), but
-/// the AF solve on it still diverges (tests/unit/flow/test_3d.cpp, DISABLED_NonLiftingHoverOnBladeGrid).
+/// leading-edge fold node is interpolated, root plane dPhi/dr = 0, outer radial plane far field). The
+/// slit planes use the full-thickness section's normals for their j lines, so they match the blade
+/// planes away from the surface and the cells ahead of the slit leading edge are not folded.
 Grid make_blade_grid(const SectionShape& shape, const BladeGridSpec& spec, double pitch_axis = 0.25);
 
 /// Curvilinear verification grid: annulus sector r in [r0, r1], theta in [t0, t1] in the y-z plane

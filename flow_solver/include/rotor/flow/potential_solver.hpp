@@ -18,8 +18,9 @@
 // re-used across steps), which converges at any dt. Steady mode: 2-D Newton with pseudo-transient
 // continuation, or the AF factors with cycled pseudo time steps.
 // 3-D status: grids are accepted (C-H blade grid: root plane dPhi/dr = 0, far field on the outer radial
-// plane, interpolated tip-slit fold); the null test is exact and the AF converges on stacked grids
-// (on exactly parallel planes only with af_convection = false), but diverges on the blade grid (open).
+// plane, interpolated tip-slit fold); the null test is exact, the AF converges on stacked grids (on
+// exactly parallel planes only with af_convection = false) and hover on the blade grid is stable and
+// symmetric at dt 0.05, but its sub-iterations do not converge (open).
 //
 // Call sequence:
 //   PotentialSolver s(grid, frame, options);
