@@ -584,6 +584,19 @@ double PotentialSolver::evaluate_residual(bool steady, IterationRecord& rec) {
   return rec.residual_l2;
 }
 
+double PotentialSolver::apply_update() {
+  double dmax = 0;
+  for (int k = 0; k < g_.nk; ++k)
+    for (int j = 0; j < g_.nj; ++j)
+      for (int i = 0; i < g_.ni; ++i)
+        if (solved(i, j, k)) {
+          const std::size_t n = g_.idx(i, j, k);
+          phi_[n] += dphi_[n];
+          dmax = std::max(dmax, std::abs(dphi_[n]));
+        }
+  return dmax;
+}
+
 void PotentialSolver::factor_and_solve(double dtau, bool steady) {
   const Grid& g = g_;
   const double dt2 = dtau * dtau;
@@ -711,16 +724,7 @@ SolveStatus PotentialSolver::solve_steady(int max_iterations, double tolerance, 
                             : opt_.steady_dt_min * std::pow(opt_.steady_dt_max / opt_.steady_dt_min,
                                                             static_cast<double>(m) / (opt_.steady_cycle - 1));
     factor_and_solve(dtau, true);
-    double dmax = 0;
-    for (int k = 0; k < g_.nk; ++k)
-      for (int j = 0; j < g_.nj; ++j)
-        for (int i = 0; i < g_.ni; ++i)
-          if (solved(i, j, k)) {
-            const std::size_t n = g_.idx(i, j, k);
-            phi_[n] += dphi_[n];
-            dmax = std::max(dmax, std::abs(dphi_[n]));
-          }
-    rec.dphi_max = dmax;
+    rec.dphi_max = apply_update();
     if (history) history->push_back(rec);
     project(true);
   }
@@ -792,16 +796,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     if (p > 0 && r <= opt_.newton_drop * res0) { if (history) history->push_back(rec); break; }
     const std::vector<double> x = phi_;
     factor_and_solve(dtau_eff_, false);
-    double dmax = 0;
-    for (int k = 0; k < g_.nk; ++k)
-      for (int j = 0; j < g_.nj; ++j)
-        for (int i = 0; i < g_.ni; ++i)
-          if (solved(i, j, k)) {
-            const std::size_t n = g_.idx(i, j, k);
-            phi_[n] += dphi_[n];
-            dmax = std::max(dmax, std::abs(dphi_[n]));
-          }
-    rec.dphi_max = dmax;
+    rec.dphi_max = apply_update();
     if (history) history->push_back(rec);
     project(false);
     if (aa.depth() > 0) {

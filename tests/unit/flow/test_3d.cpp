@@ -108,7 +108,9 @@ TEST(Flow3D, LinearPotentialResidualIsExactOnShiftedPlanes) {
     std::vector<IterationRecord> h;
     s.solve_steady(1, 1e-30, &h);
     std::printf("3-D uniform gradient, wiggle %.2f: max residual %.2e\n", wiggle, h.front().residual_max);
-    if (wiggle == 0.0) EXPECT_LT(h.front().residual_max, 1e-12);
+    if (wiggle == 0.0) {
+      EXPECT_LT(h.front().residual_max, 1e-12);
+    }
   }
 }
 

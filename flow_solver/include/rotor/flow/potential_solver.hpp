@@ -149,6 +149,8 @@ class PotentialSolver {
   void compute_density(bool steady);
   double evaluate_residual(bool steady, IterationRecord& rec);
   void factor_and_solve(double dtau, bool steady);
+  /// phi += dphi at the solved nodes; returns max |dphi|.
+  double apply_update();
   Vec3 node_gradient(std::size_t n) const;
   bool solved(int i, int j, int k) const;
   bool is_fold(int i, int j, int k) const;
