@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include "row_kernels.hpp"
+#include "turn_kernel.hpp"
 
 namespace rotor::flow {
 namespace {
@@ -95,43 +99,6 @@ V3 hinge_arm(const V3& q, double r, double e, const NodeMotion& n, const Rotatio
   return V3(r - e, 0.0, 0.0) + n.trans + q + (R.Ds * (R.Rx * q) + R.Dx * q);
 }
 
-// (R - I) v for the rotation by a about the axis ax, applied without forming the matrix: the same
-// entries as rot_minus_identity, summed in index order. Zero angles give exact zeros.
-struct AxisTurn {
-  int ax = 0;
-  double s = 0.0, cm1 = 0.0;  // sin a, cos a - 1
-  AxisTurn(int axis, double a) : ax(axis) {
-    if (a == 0.0) return;
-    s = std::sin(a);
-    cm1 = -2.0 * std::sin(0.5 * a) * std::sin(0.5 * a);
-  }
-  V3 minus_identity(const V3& v) const {
-    if (s == 0.0 && cm1 == 0.0) return V3::Zero();
-    const int b = (ax + 1) % 3, c = (ax + 2) % 3;
-    V3 d = V3::Zero();
-    d(b) = cm1 * v(b) - s * v(c);
-    d(c) = s * v(b) + cm1 * v(c);
-    return d;
-  }
-};
-
-// X = p + d with the displacement d built from the R - I parts only (bitwise p for zero motion):
-// R_x q = q + D_x q, (R_s - I) u = D_z(v')(u + D_y(-w') u) + D_y(-w') u, (R_h - I) a likewise with
-// R_y(-beta) R_z(zeta). Rotations applied to vectors, not multiplied as matrices: this runs once per
-// grid node and step (a quarter of a cyclic-pitch step with matrices).
-V3 moved(const V3& p, double r, double e, const NodeMotion& n) {
-  const AxisTurn tx(0, n.pitch), tzv(2, n.slope_v), tyw(1, -n.slope_w), tyf(1, -n.flap), tzl(2, n.lag);
-  const V3 q = p - V3(r, 0.0, 0.0);
-  const V3 dxq = tx.minus_identity(q);
-  const V3 u = q + dxq;  // R_x q
-  const V3 dyu = tyw.minus_identity(u);
-  const V3 section = (tzv.minus_identity(u + dyu) + dyu) + dxq;  // (R_s R_x - I) q
-  const V3 arm = V3(r - e, 0.0, 0.0) + n.trans + q + section;    // hinge_arm
-  const V3 dzl = tzl.minus_identity(arm);
-  const V3 hinge = tyf.minus_identity(arm + dzl) + dzl;  // (R_h - I) arm
-  return p + (n.trans + section + hinge);
-}
-
 V3 moved_rate(const V3& p, double r, double e, const NodeMotion& n, const NodeMotion& nd) {
   const Rotations R(n, true);
   const V3 q = p - V3(r, 0.0, 0.0);
@@ -147,6 +114,32 @@ void check_weights(const Grid& g, const std::vector<double>& w) {
                                 " entries, the grid " + std::to_string(g.size()) + " (Grid::size())");
   if (g.x_ref.size() != g.size())
     throw std::invalid_argument("grid motion: Grid::x_ref must hold Grid::size() nodes");
+}
+
+// A non-finite angle or deflection would spread NaN through the grid (and the vector sines assume
+// finite arguments): reject it with the field's name.
+void check_finite(const BladeMotion& m) {
+  const auto need = [](double v, const std::string& field) {
+    if (!std::isfinite(v))
+      throw std::invalid_argument("grid motion: BladeMotion." + field +
+                                  " is not finite; pass a finite value");
+  };
+  need(m.pitch, "pitch");
+  need(m.flap, "flap");
+  need(m.lag, "lag");
+  need(m.hinge_r, "hinge_r");
+  for (std::size_t i = 0; i < m.elastic.size(); ++i) {
+    const ElasticStation& e = m.elastic[i];
+    const std::string at = "elastic[" + std::to_string(i) + "].";
+    for (const auto& [v, name] : {std::pair{e.r, "r"},
+                                  {e.u, "u"},
+                                  {e.v, "v"},
+                                  {e.w, "w"},
+                                  {e.phi, "phi"},
+                                  {e.v_slope, "v_slope"},
+                                  {e.w_slope, "w_slope"}})
+      need(v, at + name);
+  }
 }
 
 double station_radius(const Grid& g, int k) { return g.station_r.empty() ? 0.0 : g.station_r[k]; }
@@ -247,17 +240,33 @@ std::vector<double> rigid_weights(const Grid& g) { return std::vector<double>(g.
 
 std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const std::vector<double>& weight) {
   check_weights(g, weight);
+  check_finite(m);
   interpolate_elastic(m.elastic, 0.0);  // validates the stations here: nothing throws in the loop
   std::vector<Vec3> x(g.size());
+  const auto ni = static_cast<std::size_t>(g.ni);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k) {
     const double r = station_radius(g, k);
     const ElasticStation e = interpolate_elastic(m.elastic, r);
-    for (int j = -1; j < g.nj; ++j)
-      for (int i = 0; i < g.ni; ++i) {
-        const std::size_t n = g.idx(i, j, k);
-        x[n] = vv(moved(ev(g.x_ref[n]), r, m.hinge_r, scaled(m, e, weight[n])));
+    // the angles of scaled() per unit weight, in the order of detail::MovedRow
+    const double angle[5] = {m.pitch + e.phi, std::atan(e.v_slope), -std::atan(e.w_slope), -m.flap, m.lag};
+    const detail::MovedParams prm{r, m.hinge_r, Vec3{e.u, e.v, e.w}};
+    std::vector<double> terms(10 * ni), zeros(ni, 0.0);
+    for (int j = -1; j < g.nj; ++j) {
+      const std::size_t n0 = g.idx(0, j, k);
+      detail::MovedRow row{&g.x_ref[n0], &weight[n0], {}, {}, &x[n0]};
+      for (int a = 0; a < 5; ++a) {
+        if (angle[a] == 0.0) {  // most angles are zero (pitch alone): no sines
+          row.s[a] = row.cm1[a] = zeros.data();
+          continue;
+        }
+        double* s = &terms[2 * a * ni];
+        detail::turn_terms(row.f, angle[a], ni, s, s + ni);
+        row.s[a] = s;
+        row.cm1[a] = s + ni;
       }
+      detail::moved_row(row, ni, prm);
+    }
   }
   return x;
 }

@@ -196,17 +196,7 @@ void PotentialSolver::compute_metrics() {
   vol_geo_.resize(N);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k)
-    for (int j = -1; j < g.nj; ++j)
-      for (int i = 0; i < g.ni; ++i) {
-        const std::size_t n = g.idx(i, j, k);
-        dx[0][n] = line_diff(g.x.data(), n, stride_[0], i, 0, g.ni - 1);
-        dx[1][n] = line_diff(g.x.data(), n, stride_[1], j, -1, g.nj - 1);
-        dx[2][n] = dims_ == 2 ? Vec3{1, 0, 0} : line_diff(g.x.data(), n, stride_[2], k, 0, g.nk - 1);
-        s0_[n] = cross(dx[1][n], dx[2][n]);
-        s1_[n] = cross(dx[2][n], dx[0][n]);
-        s2_[n] = cross(dx[0][n], dx[1][n]);
-        vol_geo_[n] = dot(dx[0][n], s0_[n]);
-      }
+    for (int j = -1; j < g.nj; ++j) node_metrics_row(j, k);
   compute_cell_centres();
   // The loops below write the same faces at every update and the others stay at the zeros of the
   // first resize: no refill per moving-grid step (it was ~0.6 ms of memset per step on 97x16x32).
@@ -223,6 +213,51 @@ void PotentialSolver::compute_metrics() {
   }
 }
 
+namespace {
+
+// line_diff's stencil at index c of a line [lo, hi] with stride s, if it has three points or more.
+bool line_stencil(int c, int lo, int hi, std::size_t s, detail::LineStencil& l) {
+  if (hi - lo + 1 < 3) return false;
+  const auto o = static_cast<std::ptrdiff_t>(s);
+  if (c > lo && c < hi)
+    l = {0.0, 1.0, -1.0, o, -o};
+  else if (c == lo)
+    l = {-3.0, 4.0, -1.0, o, 2 * o};
+  else
+    l = {3.0, -4.0, 1.0, -o, -2 * o};
+  return true;
+}
+
+}  // namespace
+
+// Node tangents (line_diff of x), area vectors and geometric volume of the nodes of row (j, k).
+void PotentialSolver::node_metrics_row(int j, int k) {
+  const Grid& g = g_;
+  NodeVec3Array(&dx)[3] = metric_dx_;
+  const auto node = [&](int i) {
+    const std::size_t n = g.idx(i, j, k);
+    dx[0][n] = line_diff(g.x.data(), n, stride_[0], i, 0, g.ni - 1);
+    dx[1][n] = line_diff(g.x.data(), n, stride_[1], j, -1, g.nj - 1);
+    dx[2][n] = dims_ == 2 ? Vec3{1, 0, 0} : line_diff(g.x.data(), n, stride_[2], k, 0, g.nk - 1);
+    s0_[n] = cross(dx[1][n], dx[2][n]);
+    s1_[n] = cross(dx[2][n], dx[0][n]);
+    s2_[n] = cross(dx[0][n], dx[1][n]);
+    vol_geo_[n] = dot(dx[0][n], s0_[n]);
+  };
+  const std::size_t n0 = g.idx(0, j, k);
+  detail::NodeMetricsRow row{&g.x[n0], &dx[0][n0], &dx[1][n0],    &dx[2][n0], &s0_[n0],
+                             &s1_[n0], &s2_[n0],   &vol_geo_[n0], {},         {}};
+  const bool kernel = dims_ == 3 && g.ni >= 3 && line_stencil(j, -1, g.nj - 1, stride_[1], row.l1) &&
+                      line_stencil(k, 0, g.nk - 1, stride_[2], row.l2);
+  if (!kernel) {
+    for (int i = 0; i < g.ni; ++i) node(i);
+    return;
+  }
+  node(0);
+  detail::node_metrics_span(row, 1, g.ni - 1);
+  node(g.ni - 1);
+}
+
 // Area vector of the wall face of the wall node (i, 0, k)'s half cell (pointing into the flow). In 3-D
 // it closes the half cell: its upper eta face plus the upper halves of its xi and zeta faces; with the
 // node metric instead, a rigidly translating grid changed the wall nodes' GCL volumes every step
@@ -236,24 +271,19 @@ Vec3 PotentialSolver::wall_face_area(int i, int k) const {
   return s;
 }
 
-// Centre of the grid cell whose lowest corner is (i, j, k) (mean of its 8 corners).
-Vec3 PotentialSolver::cell_centre(int i, int j, int k) const {
-  Vec3 c{};
-  for (int dk = 0; dk < 2; ++dk)
-    for (int dj = 0; dj < 2; ++dj)
-      for (int di = 0; di < 2; ++di) c += g_.x[g_.idx(i + di, j + dj, k + dk)];
-  return 0.125 * c;
-}
-
-// cell_centre of every 3-D grid cell, stored at its lowest corner (each dual face uses four).
+// Centre (mean of the 8 corners) of every 3-D grid cell, stored at its lowest corner (each dual face
+// uses four).
 void PotentialSolver::compute_cell_centres() {
   const Grid& g = g_;
   if (dims_ != 3) return;
   centres_.resize(g.size());
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk - 1; ++k)
-    for (int j = -1; j < g.nj - 1; ++j)
-      for (int i = 0; i < g.ni - 1; ++i) centres_[g.idx(i, j, k)] = cell_centre(i, j, k);
+    for (int j = -1; j < g.nj - 1; ++j) {
+      const std::size_t n0 = g.idx(0, j, k);
+      detail::cell_centre_row(&g.x[n0], static_cast<std::ptrdiff_t>(stride_[1]),
+                              static_cast<std::ptrdiff_t>(stride_[2]), g.ni - 1, &centres_[n0]);
+    }
 }
 
 // Face metrics of the d-faces of row (j, k). The face's area vector closes the node's cell: the dual
@@ -312,16 +342,17 @@ void PotentialSolver::compute_frame_terms() {
     if (d == 2 && dims_ == 2) continue;
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
-      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
-        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
-          const std::size_t n = g.idx(i, j, k);
-          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
-          const Vec3& S = F.area[n];
-          const Vec3 xm = 0.5 * (g.x[n] + g.x[e]);
-          wf[d][n] = dot(S, frame_.at(xm));
-          F.wg[n] = dot(S, 0.5 * (g.xdot[n] + g.xdot[e]));
-          F.w[n] = wf[d][n] + F.wg[n];
-        }
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j) {
+        const std::size_t n0 = g.idx(0, j, k);
+        const detail::FrameFluxRow row{&F.area[n0],
+                                       &g.x[n0],
+                                       &g.xdot[n0],
+                                       &wf[d][n0],
+                                       &F.wg[n0],
+                                       &F.w[n0],
+                                       static_cast<std::ptrdiff_t>(stride_[d])};
+        detail::frame_flux_span(row, 0, g.ni - (d == 0 ? 1 : 0), frame_.hub_velocity, frame_.omega);
+      }
   }
   // Discrete divergences with the same stencil as the mass flux (wall reflection in eta).
   div_frame_.resize(N);  // written at the solved nodes only, zero elsewhere from the first resize

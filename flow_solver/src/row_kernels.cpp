@@ -168,6 +168,90 @@ template <int D>
     face_metrics_loop<D, false>(r, begin, end);
 }
 
+// moved_row's loop in scalars: in an omp simd loop GCC keeps any local aggregate (a Vec3 or a plain
+// struct of three doubles) in memory, one copy per lane, and the loop then does not vectorise. Each
+// rotation by (s, cm) = (sin a, cos a - 1) about an axis turns e_b toward e_c (b, c the next two axes):
+// (R - I) v = (cm v_b - s v_c) e_b + (s v_b + cm v_c) e_c, as grid_motion.hpp's kinematics.
+[[gnu::always_inline]] inline void moved_loop(const MovedRow& r, std::size_t count, const MovedParams& p) {
+  const Vec3* __restrict xr = r.x_ref;
+  const double* __restrict f = r.f;
+  const double* __restrict sx = r.s[0], * __restrict sv = r.s[1], * __restrict sw = r.s[2], * __restrict sf = r.s[3], * __restrict sl = r.s[4];
+  const double* __restrict cx = r.cm1[0], * __restrict cv = r.cm1[1], * __restrict cw = r.cm1[2], * __restrict cf = r.cm1[3], * __restrict cl = r.cm1[4];
+  Vec3* __restrict x = r.x;
+  const double r0 = p.r, a0 = p.r - p.hinge_r, tu = p.trans.x, tv = p.trans.y, tw = p.trans.z;
+#pragma omp simd
+  for (std::size_t i = 0; i < count; ++i) {
+    const double px = xr[i].x, py = xr[i].y, pz = xr[i].z;
+    const double qx = px - r0, qy = py, qz = pz;
+    // pitch about x: D_x q, u = R_x q
+    const double dxy = cx[i] * qy - sx[i] * qz, dxz = sx[i] * qy + cx[i] * qz;
+    const double ux = qx, uy = qy + dxy, uz = qz + dxz;
+    // flap slope about y (angle -w'): D_y u, then lag slope about z (angle v') of u + D_y u
+    const double dyz = cw[i] * uz - sw[i] * ux, dyx = sw[i] * uz + cw[i] * ux;
+    const double vx = ux + dyx, vy = uy;  // its z component is not needed by the z rotation
+    const double dzx = cv[i] * vx - sv[i] * vy, dzy = sv[i] * vx + cv[i] * vy;
+    // (R_s R_x - I) q
+    const double sec_x = dzx + dyx, sec_y = dzy + dxy, sec_z = dyz + dxz;
+    const double tnx = f[i] * tu, tny = f[i] * tv, tnz = f[i] * tw;
+    // arm about the hinge, lag about z, then flap about y (angle -beta)
+    const double ax = a0 + tnx + qx + sec_x, ay = tny + qy + sec_y, az = tnz + qz + sec_z;
+    const double lx = cl[i] * ax - sl[i] * ay, ly = sl[i] * ax + cl[i] * ay;
+    const double bx = ax + lx, bz = az;
+    const double hz = cf[i] * bz - sf[i] * bx, hx = sf[i] * bz + cf[i] * bx;
+    x[i].x = px + (tnx + sec_x + (hx + lx));
+    x[i].y = py + (tny + sec_y + ly);
+    x[i].z = pz + (tnz + sec_z + hz);
+  }
+}
+
+// node_metrics_span's loop, in scalars (see moved_loop).
+[[gnu::always_inline]] inline void node_metrics_loop(const NodeMetricsRow& r, int begin, int end) {
+  const double* __restrict x = &r.x->x;
+  double* __restrict t0 = &r.dx0->x, * __restrict t1 = &r.dx1->x, * __restrict t2 = &r.dx2->x;
+  double* __restrict s0 = &r.s0->x, * __restrict s1 = &r.s1->x, * __restrict s2 = &r.s2->x;
+  double* __restrict vol = r.vol;
+  const double a0 = r.l1.c0, a1 = r.l1.c1, a2 = r.l1.c2, b0 = r.l2.c0, b1 = r.l2.c1, b2 = r.l2.c2;
+  const std::ptrdiff_t ao1 = 3 * r.l1.o1, ao2 = 3 * r.l1.o2, bo1 = 3 * r.l2.o1, bo2 = 3 * r.l2.o2;
+#pragma omp simd
+  for (int i = begin; i < end; ++i) {
+    double e0[3], e1[3], e2[3];
+    for (int c = 0; c < 3; ++c) {
+      const std::ptrdiff_t n = 3 * static_cast<std::ptrdiff_t>(i) + c;
+      e0[c] = (x[n + 3] - x[n - 3]) * 0.5;
+      e1[c] = ((a0 * x[n] + a1 * x[n + ao1]) + a2 * x[n + ao2]) * 0.5;
+      e2[c] = ((b0 * x[n] + b1 * x[n + bo1]) + b2 * x[n + bo2]) * 0.5;
+    }
+    const double m0[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                          e1[0] * e2[1] - e1[1] * e2[0]};
+    const double m1[3] = {e2[1] * e0[2] - e2[2] * e0[1], e2[2] * e0[0] - e2[0] * e0[2],
+                          e2[0] * e0[1] - e2[1] * e0[0]};
+    const double m2[3] = {e0[1] * e1[2] - e0[2] * e1[1], e0[2] * e1[0] - e0[0] * e1[2],
+                          e0[0] * e1[1] - e0[1] * e1[0]};
+    for (int c = 0; c < 3; ++c) {
+      const std::ptrdiff_t n = 3 * static_cast<std::ptrdiff_t>(i) + c;
+      t0[n] = e0[c], t1[n] = e1[c], t2[n] = e2[c];
+      s0[n] = m0[c], s1[n] = m1[c], s2[n] = m2[c];
+    }
+    vol[i] = e0[0] * m0[0] + e0[1] * m0[1] + e0[2] * m0[2];
+  }
+}
+
+// cell_centre_row's loop: the corners summed i fastest, then j, then k.
+[[gnu::always_inline]] inline void cell_centre_loop(const Vec3* xv, std::ptrdiff_t sj, std::ptrdiff_t sk,
+                                                    std::size_t count, Vec3* cv) {
+  const double* __restrict x = &xv->x;
+  double* __restrict c = &cv->x;
+  const std::ptrdiff_t off[8] = {0, 1, sj, sj + 1, sk, sk + 1, sk + sj, sk + sj + 1};
+#pragma omp simd
+  for (std::size_t i = 0; i < count; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const std::ptrdiff_t n = 3 * static_cast<std::ptrdiff_t>(i) + d;
+      double sum = 0.0;
+      for (int m = 0; m < 8; ++m) sum += x[n + 3 * off[m]];
+      c[n] = 0.125 * sum;
+    }
+}
+
 }  // namespace
 
 // The kernels (clones.hpp). The loops above are always_inline: an out-of-line template instance would
@@ -197,6 +281,36 @@ ROTOR_CLONES void face_metrics_span(int D, const FaceMetricsRow& r, int begin, i
     face_metrics_dispatch<1>(r, begin, end, dual);
   else
     face_metrics_dispatch<2>(r, begin, end, dual);
+}
+
+ROTOR_CLONES void moved_row(const MovedRow& r, std::size_t count, const MovedParams& p) {
+  moved_loop(r, count, p);
+}
+
+ROTOR_CLONES void frame_flux_span(const FrameFluxRow& r, int begin, int end, const Vec3& hub, double omega) {
+  const Vec3* __restrict S = r.area, * __restrict x = r.x, * __restrict xd = r.xdot;
+  double* __restrict wf = r.wf, * __restrict wg = r.wg, * __restrict w = r.w;
+  const std::ptrdiff_t s = r.s;
+  const Vec3 axis{0.0, 0.0, omega};
+#pragma omp simd
+  for (int n = begin; n < end; ++n) {
+    const std::ptrdiff_t e = n + s;
+    const Vec3 xm = 0.5 * (x[n] + x[e]);
+    const double f = dot(S[n], hub + cross(axis, xm));  // FrameMotion::at
+    const double gflux = dot(S[n], 0.5 * (xd[n] + xd[e]));
+    wf[n] = f;
+    wg[n] = gflux;
+    w[n] = f + gflux;
+  }
+}
+
+ROTOR_CLONES void node_metrics_span(const NodeMetricsRow& r, int begin, int end) {
+  node_metrics_loop(r, begin, end);
+}
+
+ROTOR_CLONES void cell_centre_row(const Vec3* x, std::ptrdiff_t sj, std::ptrdiff_t sk, std::size_t count,
+                                  Vec3* c) {
+  cell_centre_loop(x, sj, sk, count, c);
 }
 
 }  // namespace rotor::flow::detail

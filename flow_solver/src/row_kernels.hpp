@@ -66,4 +66,58 @@ struct FaceMetricsRow {
 /// around the edge (which must exist for every face of the span), else S_D.
 void face_metrics_span(int D, const FaceMetricsRow& r, int begin, int end, bool dual);
 
+/// One row of reference nodes moved by the grid motion (grid_motion.hpp): the rotations of node i are
+/// given by turn_terms of its weighted angles, in the order of the kinematics: pitch R_x, lag slope
+/// R_z(v'), flap slope R_y(-w'), flap R_y(-beta), lag R_z(zeta).
+struct MovedRow {
+  const Vec3* x_ref;     ///< reference positions
+  const double* f;       ///< shearing weights
+  const double* s[5];    ///< sines of the five rotations
+  const double* cm1[5];  ///< cosines - 1
+  Vec3* x;               ///< out: moved positions
+};
+
+struct MovedParams {
+  double r = 0.0, hinge_r = 0.0;  ///< station radius, hinge radius [chords]
+  Vec3 trans{};                   ///< elastic translation (u, v, w) of the station [chords]
+};
+
+/// X = p + f trans + (R_s R_x - I) q + (R_h - I) arm with q = p - (r, 0, 0) and arm the position
+/// relative to the hinge (grid_motion.cpp), built from the R - I parts so zero motion returns p.
+void moved_row(const MovedRow& r, std::size_t count, const MovedParams& p);
+
+/// Pointers to the face n0 of a row of D-faces (between n and n + s).
+struct FrameFluxRow {
+  const Vec3 *area, *x, *xdot;  ///< face area vectors, node positions and velocities
+  double *wf, *wg, *w;          ///< out: frame, grid and total face volume fluxes
+  std::ptrdiff_t s;             ///< stride of D
+};
+
+/// Volume fluxes of faces [begin, end): wf = S . V_f(face centre), V_f = hub + (0, 0, omega) x x;
+/// wg = S . mean xdot; w = wf + wg.
+void frame_flux_span(const FrameFluxRow& r, int begin, int end, const Vec3& hub, double omega);
+
+/// A three-point difference along a grid line, ((c0 f(n) + c1 f(n + o1)) + c2 f(n + o2)) / 2: central
+/// inside, second-order one-sided at the ends (potential_solver.cpp's line_diff).
+struct LineStencil {
+  double c0, c1, c2;
+  std::ptrdiff_t o1, o2;
+};
+
+/// Pointers to the node n0 of a row for the node metrics.
+struct NodeMetricsRow {
+  const Vec3* x;          ///< node positions
+  Vec3 *dx0, *dx1, *dx2;  ///< out: node tangents along xi, eta, zeta
+  Vec3 *s0, *s1, *s2;     ///< out: node area vectors t1 x t2, t2 x t0, t0 x t1
+  double* vol;            ///< out: t0 . s0
+  LineStencil l1, l2;     ///< the eta and zeta differences of the row
+};
+
+/// Node metrics of nodes [begin, end) of the row, xi differences central (0 < begin, end < ni).
+void node_metrics_span(const NodeMetricsRow& r, int begin, int end);
+
+/// Centres (mean of the eight corners) of the cells [0, count) whose lowest corner starts the row at
+/// x (strides sj, sk of eta and zeta), into c.
+void cell_centre_row(const Vec3* x, std::ptrdiff_t sj, std::ptrdiff_t sk, std::size_t count, Vec3* c);
+
 }  // namespace rotor::flow::detail

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "flow_test_grids.hpp"
 #include "rotor/flow/grid_motion.hpp"
@@ -118,6 +121,28 @@ TEST(FlowGridMotion, ZeroMotionLeavesGridBitwiseUnchanged) {
       ASSERT_EQ(x[n].z, g.x_ref[n].z) << n;
     }
   }
+}
+
+// A non-finite motion (a diverged structural solution, say) is a caller's error: it is rejected with the
+// field named, not spread through the grid as NaN.
+TEST(FlowGridMotion, NonFiniteMotionIsRejectedWithTheFieldNamed) {
+  const Grid g = small_blade_grid();
+  const std::vector<double> w = shearing_weights(g);
+  const auto message = [&](const BladeMotion& m) -> std::string {
+    try {
+      deformed_positions(g, m, w);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "no exception";
+  };
+  BladeMotion m;
+  m.pitch = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(m).find("BladeMotion.pitch is not finite"), std::string::npos) << message(m);
+  m.pitch = 0.1;
+  m.elastic = quadratic_flap(0.0, 1.2, 6.0, 4);
+  m.elastic[2].w_slope = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message(m).find("BladeMotion.elastic[2].w_slope"), std::string::npos) << message(m);
 }
 
 TEST(FlowGridMotion, RigidPitchRotatesSurfaceAboutPitchAxisAndHoldsOuterBoundary) {

@@ -182,9 +182,9 @@ class PotentialSolver {
   };
   void compute_metrics();
   void compute_frame_terms();
-  Vec3 cell_centre(int i, int j, int k) const;
   void compute_cell_centres();
   Vec3 wall_face_area(int i, int k) const;
+  void node_metrics_row(int j, int k);
   void face_metrics_row(int d, int j, int k);
   void update_ghost_phi();
   void update_circulation(bool steady);
