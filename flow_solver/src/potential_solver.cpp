@@ -271,19 +271,24 @@ Vec3 PotentialSolver::wall_face_area(int i, int k) const {
   return s;
 }
 
-// Centre (mean of the 8 corners) of every 3-D grid cell, stored at its lowest corner (each dual face
-// uses four).
+// Centre of the grid cell whose lowest corner is (i, j, k) (mean of its 8 corners).
+Vec3 PotentialSolver::cell_centre(int i, int j, int k) const {
+  Vec3 c{};
+  for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) c += g_.x[g_.idx(i + di, j + dj, k + dk)];
+  return 0.125 * c;
+}
+
+// cell_centre of every 3-D grid cell, stored at its lowest corner (each dual face uses four).
 void PotentialSolver::compute_cell_centres() {
   const Grid& g = g_;
   if (dims_ != 3) return;
   centres_.resize(g.size());
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk - 1; ++k)
-    for (int j = -1; j < g.nj - 1; ++j) {
-      const std::size_t n0 = g.idx(0, j, k);
-      detail::cell_centre_row(&g.x[n0], static_cast<std::ptrdiff_t>(stride_[1]),
-                              static_cast<std::ptrdiff_t>(stride_[2]), g.ni - 1, &centres_[n0]);
-    }
+    for (int j = -1; j < g.nj - 1; ++j)
+      for (int i = 0; i < g.ni - 1; ++i) centres_[g.idx(i, j, k)] = cell_centre(i, j, k);
 }
 
 // Face metrics of the d-faces of row (j, k). The face's area vector closes the node's cell: the dual
@@ -342,17 +347,16 @@ void PotentialSolver::compute_frame_terms() {
     if (d == 2 && dims_ == 2) continue;
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
-      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j) {
-        const std::size_t n0 = g.idx(0, j, k);
-        const detail::FrameFluxRow row{&F.area[n0],
-                                       &g.x[n0],
-                                       &g.xdot[n0],
-                                       &wf[d][n0],
-                                       &F.wg[n0],
-                                       &F.w[n0],
-                                       static_cast<std::ptrdiff_t>(stride_[d])};
-        detail::frame_flux_span(row, 0, g.ni - (d == 0 ? 1 : 0), frame_.hub_velocity, frame_.omega);
-      }
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
+        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
+          const std::size_t n = g.idx(i, j, k);
+          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
+          const Vec3& S = F.area[n];
+          const Vec3 xm = 0.5 * (g.x[n] + g.x[e]);
+          wf[d][n] = dot(S, frame_.at(xm));
+          F.wg[n] = dot(S, 0.5 * (g.xdot[n] + g.xdot[e]));
+          F.w[n] = wf[d][n] + F.wg[n];
+        }
   }
   // Discrete divergences with the same stencil as the mass flux (wall reflection in eta).
   div_frame_.resize(N);  // written at the solved nodes only, zero elsewhere from the first resize
@@ -401,6 +405,7 @@ void PotentialSolver::set_frame(const FrameMotion& f) {
 
 void PotentialSolver::set_grid_positions(const std::vector<Vec3>& x_next) {
   if (x_next.size() != g_.size()) throw std::invalid_argument("set_grid_positions: size mismatch");
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < g_.nk; ++k)
     for (int j = 0; j < g_.nj; ++j)
       for (int i = 0; i < g_.ni; ++i) {

@@ -236,22 +236,6 @@ template <int D>
   }
 }
 
-// cell_centre_row's loop: the corners summed i fastest, then j, then k.
-[[gnu::always_inline]] inline void cell_centre_loop(const Vec3* xv, std::ptrdiff_t sj, std::ptrdiff_t sk,
-                                                    std::size_t count, Vec3* cv) {
-  const double* __restrict x = &xv->x;
-  double* __restrict c = &cv->x;
-  const std::ptrdiff_t off[8] = {0, 1, sj, sj + 1, sk, sk + 1, sk + sj, sk + sj + 1};
-#pragma omp simd
-  for (std::size_t i = 0; i < count; ++i)
-    for (int d = 0; d < 3; ++d) {
-      const std::ptrdiff_t n = 3 * static_cast<std::ptrdiff_t>(i) + d;
-      double sum = 0.0;
-      for (int m = 0; m < 8; ++m) sum += x[n + 3 * off[m]];
-      c[n] = 0.125 * sum;
-    }
-}
-
 }  // namespace
 
 // The kernels (clones.hpp). The loops above are always_inline: an out-of-line template instance would
@@ -287,30 +271,8 @@ ROTOR_CLONES void moved_row(const MovedRow& r, std::size_t count, const MovedPar
   moved_loop(r, count, p);
 }
 
-ROTOR_CLONES void frame_flux_span(const FrameFluxRow& r, int begin, int end, const Vec3& hub, double omega) {
-  const Vec3* __restrict S = r.area, * __restrict x = r.x, * __restrict xd = r.xdot;
-  double* __restrict wf = r.wf, * __restrict wg = r.wg, * __restrict w = r.w;
-  const std::ptrdiff_t s = r.s;
-  const Vec3 axis{0.0, 0.0, omega};
-#pragma omp simd
-  for (int n = begin; n < end; ++n) {
-    const std::ptrdiff_t e = n + s;
-    const Vec3 xm = 0.5 * (x[n] + x[e]);
-    const double f = dot(S[n], hub + cross(axis, xm));  // FrameMotion::at
-    const double gflux = dot(S[n], 0.5 * (xd[n] + xd[e]));
-    wf[n] = f;
-    wg[n] = gflux;
-    w[n] = f + gflux;
-  }
-}
-
 ROTOR_CLONES void node_metrics_span(const NodeMetricsRow& r, int begin, int end) {
   node_metrics_loop(r, begin, end);
-}
-
-ROTOR_CLONES void cell_centre_row(const Vec3* x, std::ptrdiff_t sj, std::ptrdiff_t sk, std::size_t count,
-                                  Vec3* c) {
-  cell_centre_loop(x, sj, sk, count, c);
 }
 
 }  // namespace rotor::flow::detail

@@ -1,6 +1,7 @@
 #pragma once
-// Internal: the per-row loops of the residual (node gradient and density, face fluxes) as plain loops
-// over arrays in their own translation unit, cloned for AVX-512 and AVX2 machines (row_kernels.cpp).
+// Internal: the per-row loops of the residual (node gradient and density, face fluxes), of the metrics
+// (node and face) and of the grid motion as plain loops over arrays in their own translation unit,
+// cloned for AVX-512 and AVX2 machines (row_kernels.cpp).
 #include <cstddef>
 
 #include "rotor/flow/types.hpp"
@@ -86,17 +87,6 @@ struct MovedParams {
 /// relative to the hinge (grid_motion.cpp), built from the R - I parts so zero motion returns p.
 void moved_row(const MovedRow& r, std::size_t count, const MovedParams& p);
 
-/// Pointers to the face n0 of a row of D-faces (between n and n + s).
-struct FrameFluxRow {
-  const Vec3 *area, *x, *xdot;  ///< face area vectors, node positions and velocities
-  double *wf, *wg, *w;          ///< out: frame, grid and total face volume fluxes
-  std::ptrdiff_t s;             ///< stride of D
-};
-
-/// Volume fluxes of faces [begin, end): wf = S . V_f(face centre), V_f = hub + (0, 0, omega) x x;
-/// wg = S . mean xdot; w = wf + wg.
-void frame_flux_span(const FrameFluxRow& r, int begin, int end, const Vec3& hub, double omega);
-
 /// A three-point difference along a grid line, ((c0 f(n) + c1 f(n + o1)) + c2 f(n + o2)) / 2: central
 /// inside, second-order one-sided at the ends (potential_solver.cpp's line_diff).
 struct LineStencil {
@@ -115,9 +105,5 @@ struct NodeMetricsRow {
 
 /// Node metrics of nodes [begin, end) of the row, xi differences central (0 < begin, end < ni).
 void node_metrics_span(const NodeMetricsRow& r, int begin, int end);
-
-/// Centres (mean of the eight corners) of the cells [0, count) whose lowest corner starts the row at
-/// x (strides sj, sk of eta and zeta), into c.
-void cell_centre_row(const Vec3* x, std::ptrdiff_t sj, std::ptrdiff_t sk, std::size_t count, Vec3* c);
 
 }  // namespace rotor::flow::detail

@@ -182,6 +182,7 @@ class PotentialSolver {
   };
   void compute_metrics();
   void compute_frame_terms();
+  Vec3 cell_centre(int i, int j, int k) const;
   void compute_cell_centres();
   Vec3 wall_face_area(int i, int k) const;
   void node_metrics_row(int j, int k);
