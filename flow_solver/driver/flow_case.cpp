@@ -132,6 +132,7 @@ void apply_overrides(config::Case& c, const Overrides& o) {
   rotor_only(o.collective_deg.has_value(), "--collective-deg");
   rotor_only(o.advance_ratio.has_value(), "--advance-ratio");
   rotor_only(o.inflow.has_value(), "--inflow");
+  rotor_only(o.revolutions.has_value(), "--revolutions");
   if (o.rpm && o.tip_mach)
     throw std::invalid_argument("options --rpm and --tip-mach are alternatives; give one");
   if (!two_d) {  // mutable_operating() would create an operating section in a 2-D case
@@ -154,6 +155,10 @@ void apply_overrides(config::Case& c, const Overrides& o) {
       c.mutable_flow()->mutable_airfoil_2d()->set_max_iterations(*o.steps);
     else
       c.mutable_flow()->mutable_numerics()->set_hover_steps(*o.steps);
+  }
+  if (o.revolutions) {
+    if (*o.revolutions < 1) throw std::invalid_argument("option --revolutions must be >= 1");
+    c.mutable_flow()->mutable_numerics()->set_forward_revolutions(*o.revolutions);
   }
 }
 
@@ -333,6 +338,8 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.advance_ratio = c.operating().advance_ratio();
   s.shaft_tilt_rad = c.operating().shaft_tilt_deg() * kDeg;
   s.hover_steps = n.hover_steps();
+  s.forward_revolutions = n.forward_revolutions();
+  s.periodicity_tolerance = n.forward_periodicity_tolerance();
   s.spin_up_time = n.spin_up_deg() * kDeg / s.omega_nd;
   s.cyclic_cos_rad = c.operating().cyclic_cos_deg() * kDeg;
   s.cyclic_sin_rad = c.operating().cyclic_sin_deg() * kDeg;

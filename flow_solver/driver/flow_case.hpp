@@ -33,7 +33,8 @@ struct Overrides {
   std::optional<double> rpm, tip_mach, collective_deg, advance_ratio;
   /// on: flow.inflow.model BEM in hover, DREES in forward flight (when the case has NONE); off: NONE
   std::optional<bool> inflow;
-  std::optional<int> steps;  ///< numerics.hover_steps (rotor) or airfoil_2d.max_iterations (2-D)
+  std::optional<int> steps;        ///< numerics.hover_steps (rotor) or airfoil_2d.max_iterations (2-D)
+  std::optional<int> revolutions;  ///< numerics.forward_revolutions (forward flight)
 };
 
 /// Applies the overrides to the case (the result is the effective case written to case.pbtxt).
@@ -84,6 +85,8 @@ struct RotorSetup {
   double dpsi_rad = 0.0;  ///< azimuth per time step
   double advance_ratio = 0.0, shaft_tilt_rad = 0.0;
   int hover_steps = 2000;
+  int forward_revolutions = 1;         ///< numerics.forward_revolutions
+  double periodicity_tolerance = 0.0;  ///< numerics.forward_periodicity_tolerance (0: all revolutions)
   double thrust_tolerance = 1e-3, residual_tolerance = 1e-8;
   double spin_up_time = 0.0;  ///< duration of the hover start-up ramp of the rotor speed (nd time)
   /// Cyclic pitch theta1c, theta1s [rad]: the grid (built at the collective) is re-pitched every step.

@@ -1,13 +1,14 @@
 // rotor-flow: the standalone driver of the full-potential flow solver (rotor::flow).
 //   rotor-flow CASE [--out DIR] [--threads N] [--rpm X | --tip-mach X] [--collective-deg X]
-//              [--advance-ratio X] [--inflow on|off] [--steps N] [--validate]
+//              [--advance-ratio X] [--inflow on|off] [--steps N] [--revolutions N] [--validate]
 // Modes (flow_case.hpp): 2-D airfoil (flow.airfoil_2d, no rotor): C grid, steady Newton; hover,
-// cyclic and forward flight: the rotor march of flow_run.hpp (spin-up, thrust stop test, one forward-
-// flight revolution, induced inflow of flow_inflow.hpp, whole-blade loads of blade_loads.hpp).
-// Writes to DIR (default runs/<case name>): sections.csv (CFD stations), sections_at_load_stations.csv
-// (whole blade at flow.load_stations), surface.csv, residual.csv, history.csv and inflow.csv (rotor
-// modes), summary.json, run.json, case.pbtxt (the effective case), volume.vts, surface.vts, and plots when
-// python3-matplotlib is available. Exit codes: 0 done, 2 bad input, 3 numerical failure (NaN/divergence).
+// cyclic and forward flight: the rotor march of flow_run.hpp (spin-up, thrust stop test, forward-
+// flight revolutions with a periodicity measure, induced inflow of flow_inflow.hpp, whole-blade loads of
+// blade_loads.hpp). Writes to DIR (default runs/<case name>): sections.csv (CFD stations),
+// sections_at_load_stations.csv (whole blade at flow.load_stations), surface.csv, residual.csv, history.csv
+// and inflow.csv (rotor modes), summary.json, run.json, case.pbtxt (the effective case), volume.vts,
+// surface.vts, and plots when python3-matplotlib is available. Exit codes: 0 done, 2 bad input, 3 numerical
+// failure (NaN/divergence).
 #include <omp.h>
 
 #include <algorithm>
@@ -37,13 +38,14 @@ namespace {
 constexpr const char* kProgram = "rotor-flow";
 constexpr const char* kUsage =
     "usage: rotor-flow CASE [--out DIR] [--threads N] [--rpm X | --tip-mach X] [--collective-deg X]\n"
-    "                  [--advance-ratio X] [--inflow on|off] [--steps N] [--validate]\n"
+    "                  [--advance-ratio X] [--inflow on|off] [--steps N] [--revolutions N] [--validate]\n"
     "  --out DIR        run folder (default runs/<case name>)\n"
     "  --threads N      OpenMP threads\n"
     "  --rpm, --tip-mach, --collective-deg, --advance-ratio  override operating.*\n"
     "  --inflow on|off  off: flow.inflow.model NONE; on: the case's model, or BEM (hover) / DREES\n"
     "                   (forward flight) when it has none\n"
     "  --steps N        numerics.hover_steps (rotor) or airfoil_2d.max_iterations (2-D)\n"
+    "  --revolutions N  numerics.forward_revolutions (forward flight)\n"
     "  --validate       check the case (with the overrides) and exit\n";
 // rotor-flow runs the flow solver alone: no structure, no coupling.
 const config::Usage kUsageFlow{false, true, false, false};
@@ -81,6 +83,7 @@ Overrides overrides_of(const app::Args& args) {
     o.inflow = v == "on";
   }
   if (args.has("--steps")) o.steps = parse_int(args, "--steps");
+  if (args.has("--revolutions")) o.revolutions = parse_int(args, "--revolutions");
   return o;
 }
 
@@ -203,6 +206,13 @@ JsonObject summary_rotor(const config::Case& c, const RotorSetup& r, const Outco
   j.number("ct", thrust / qa).number("cq", torque / (qa * r.radius_m));
   j.text("inflow", to_string(r.inflow));
   if (!r.inflow_r_m.empty()) j.number("bem_inflow_ct", r.bem_ct);
+  if (r.advance_ratio > 0) {  // per forward-flight revolution: rotor C_T and the periodicity (flow_run.hpp)
+    std::vector<double> ct, per;
+    for (const auto& rv : o.revolutions)
+      ct.push_back(r.blades * rv.mean.thrust / qa), per.push_back(rv.periodicity);
+    j.integer("revolutions", static_cast<long long>(o.revolutions.size()));
+    j.numbers("revolution_ct", ct).numbers("revolution_periodicity", per);
+  }
   if (r.inflow == InflowModel::kPrescribedWake) {
     j.integer("wake_updates", static_cast<long long>(o.wake.size())).boolean("wake_settled", o.wake_settled);
     j.number("wake_ct_change", o.wake_ct_change).number("wake_gamma_max_change", o.wake_gamma_change);
@@ -267,7 +277,7 @@ int main(int argc, char** argv) {
   try {
     const auto args = app::parse_args(argc, argv,
                                       {"--out", "--threads", "--rpm", "--collective-deg", "--tip-mach",
-                                       "--advance-ratio", "--inflow", "--steps"},
+                                       "--advance-ratio", "--inflow", "--steps", "--revolutions"},
                                       {"--validate", "--help", "--version"});
     if (args.has("--help")) return std::cout << kUsage, 0;
     if (args.has("--version")) return std::cout << app::version_string() << '\n', 0;

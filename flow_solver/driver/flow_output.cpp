@@ -169,6 +169,20 @@ JsonObject& JsonObject::texts(const std::string& key, const std::vector<std::str
   items_.emplace_back(key, a + "]");
   return *this;
 }
+JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double>& v) {
+  std::string a = "[";
+  for (std::size_t m = 0; m < v.size(); ++m) {
+    std::ostringstream s;
+    s.precision(12);
+    if (std::isfinite(v[m]))
+      s << v[m];
+    else
+      s << "null";
+    a += (m ? ", " : "") + s.str();
+  }
+  items_.emplace_back(key, a + "]");
+  return *this;
+}
 JsonObject& JsonObject::object(const std::string& key, const JsonObject& v) {
   items_.emplace_back(key, v.str(2));
   return *this;

@@ -56,6 +56,7 @@ class JsonObject {
   JsonObject& boolean(const std::string& key, bool v);
   JsonObject& null(const std::string& key);
   JsonObject& texts(const std::string& key, const std::vector<std::string>& v);
+  JsonObject& numbers(const std::string& key, const std::vector<double>& v);  ///< non-finite -> null
   JsonObject& object(const std::string& key, const JsonObject& v);
   std::string str(int indent = 0) const;
 

@@ -305,16 +305,33 @@ void march_hover(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outc
   }
 }
 
-/// One revolution in forward flight from the hover state; the blade loads are averaged over it.
-void march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
-                      const std::atomic<bool>& stop) {
-  const int steps = static_cast<int>(std::lround(2 * std::numbers::pi / r.dpsi_rad));
-  Progress progress(steps);
-  BladeLoads sum;
+/// Blade thrust below which the periodicity is measured on an absolute scale: a rotor at C_T = 1e-4
+/// (the hover stop test's floor), per blade.
+double blade_thrust_floor(const RotorSetup& r) {
+  const double omega_r = r.omega_rad_s * r.radius_m;
+  return 1e-4 * r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * omega_r * omega_r / r.blades;
+}
+
+/// max_n |T_n - T'_n| / max(max_n |T_n|, floor) between the blade thrusts of two revolutions.
+double periodicity(const std::vector<BladeLoads>& now, const std::vector<BladeLoads>& before, double floor) {
+  double diff = 0.0, scale = floor;
+  for (std::size_t n = 0; n < now.size(); ++n) {
+    diff = std::max(diff, std::abs(now[n].thrust - before[n].thrust));
+    scale = std::max(scale, std::abs(now[n].thrust));
+  }
+  return diff / scale;
+}
+
+/// One revolution in forward flight, the blade loads of every step into loads (sized to the
+/// revolution); false when the solver failed or the march was interrupted.
+bool march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
+                      const std::atomic<bool>& stop, int rev, std::vector<BladeLoads>& loads) {
+  const int steps = static_cast<int>(loads.size());
+  Progress progress(steps * r.forward_revolutions);
   for (int n = 0; n < steps; ++n) {
     if (stop) {
       o.stop_reason = "interrupted";
-      return;
+      return false;
     }
     // The blade azimuth at the end of the step (the implicit time level), counted from the start, so
     // the free stream switches on wherever the hover start left the blade.
@@ -326,14 +343,40 @@ void march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m,
     pitch.apply(*o.solver, st.psi, 1.0);
     if (!m.step(*o.solver, o, st)) {
       o.stop_reason = std::string("solver ") + flow::to_string(o.status);
+      return false;
+    }
+    loads[n] = o.blade;
+    progress.update(rev * steps + n + 1, std::fmod(st.psi / kDeg, 360.0), o.residual, m.thrust_change());
+  }
+  return true;
+}
+
+/// The forward-flight revolutions from the hover state: each one's mean loads and periodicity into
+/// o.revolutions; the blade loads of the outcome are the last revolution's means.
+void march_forward(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
+                   const std::atomic<bool>& stop) {
+  const int steps = static_cast<int>(std::lround(2 * std::numbers::pi / r.dpsi_rad));
+  std::vector<BladeLoads> loads(steps), before;
+  for (int rev = 0; rev < r.forward_revolutions; ++rev) {
+    if (!march_revolution(r, pitch, m, o, stop, rev, loads)) return;
+    Outcome::Revolution rv;
+    for (const BladeLoads& b : loads) rv.mean.thrust += b.thrust / steps, rv.mean.torque += b.torque / steps;
+    if (!before.empty()) rv.periodicity = periodicity(loads, before, blade_thrust_floor(r));
+    o.revolutions.push_back(rv);
+    o.blade = rv.mean;
+    std::cerr << "rotor-flow: forward-flight revolution " << rev + 1 << ": blade thrust " << rv.mean.thrust
+              << " N, torque " << rv.mean.torque << " N m";
+    if (!before.empty()) std::cerr << ", periodicity " << rv.periodicity;
+    std::cerr << '\n';
+    before = loads;
+    if (r.periodicity_tolerance > 0 && rv.periodicity <= r.periodicity_tolerance) {
+      o.stop_reason = "periodic within numerics.forward_periodicity_tolerance after " +
+                      std::to_string(rev + 1) + " revolutions in forward flight";
       return;
     }
-    sum.thrust += o.blade.thrust / steps;
-    sum.torque += o.blade.torque / steps;
-    progress.update(n + 1, std::fmod(st.psi / kDeg, 360.0), o.residual, m.thrust_change());
   }
-  o.blade = sum;
-  o.stop_reason = "one revolution in forward flight";
+  o.stop_reason = std::to_string(r.forward_revolutions) + " revolution" +
+                  (r.forward_revolutions > 1 ? "s" : "") + " in forward flight";
 }
 
 }  // namespace
@@ -380,9 +423,8 @@ RotorRun::~RotorRun() = default;
 
 void RotorRun::hover(const std::atomic<bool>& stop) { march_hover(r_, s_->pitch, s_->m, s_->o, stop); }
 
-void RotorRun::revolution(const std::atomic<bool>& stop) {
-  if (!s_->o.failed() && s_->o.stop_reason != "interrupted")
-    march_revolution(r_, s_->pitch, s_->m, s_->o, stop);
+void RotorRun::forward(const std::atomic<bool>& stop) {
+  if (!s_->o.failed() && s_->o.stop_reason != "interrupted") march_forward(r_, s_->pitch, s_->m, s_->o, stop);
 }
 
 const Outcome& RotorRun::outcome() const { return s_->o; }
@@ -392,7 +434,7 @@ Outcome RotorRun::finish() { return std::move(s_->o); }
 Outcome run_rotor(const RotorSetup& r, const fs::path& out, const std::atomic<bool>& stop) {
   RotorRun run(r, out);
   run.hover(stop);
-  if (r.advance_ratio > 0) run.revolution(stop);
+  if (r.advance_ratio > 0) run.forward(stop);
   return run.finish();
 }
 

@@ -5,8 +5,11 @@
 //     the spin-up (its spread over the last 10 deg of azimuth below numerics.hover_thrust_tolerance
 //     times the thrust, or times the thrust at C_T = 1e-4 when that is larger), the step residual falls
 //     below numerics.residual_tolerance, or numerics.hover_steps steps.
-//   forward flight (advance_ratio > 0): the hover start, then ONE revolution with the free stream
-//     switched on impulsively; the rotor loads are N_b times the revolution average of the one blade.
+//   forward flight (advance_ratio > 0): the hover start, then numerics.forward_revolutions revolutions
+//     with the free stream switched on impulsively; the rotor loads are N_b times the last revolution's
+//     average of the one blade. From the second revolution on, its periodicity (the blade thrust against
+//     the revolution before, azimuth by azimuth) is reported, and the march stops early once it is within
+//     numerics.forward_periodicity_tolerance (when > 0).
 //   every step: the induced inflow (flow_inflow.hpp) is advanced and applied before the solve, and the
 //     whole-blade loads (blade_loads.hpp: CFD, blade elements inboard of the root plane) give thrust,
 //     torque and the inflow forcing after it.
@@ -29,6 +32,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "blade_loads.hpp"
 #include "flow_case.hpp"
@@ -44,7 +48,14 @@ struct Outcome {
   std::string stop_reason;
   int steps = 0;
   double residual = 0.0;
-  BladeLoads blade;  ///< one blade: final state (hover) or revolution average (forward flight)
+  BladeLoads blade;  ///< one blade: final state (hover) or last revolution's average (forward flight)
+  /// Forward flight, per completed revolution: the one blade's mean loads and the periodicity
+  /// max_psi |T(psi) - T(psi - 360 deg)| / max(max_psi |T|, T_floor) (NaN for the first revolution).
+  struct Revolution {
+    BladeLoads mean;
+    double periodicity = NAN;
+  };
+  std::vector<Revolution> revolutions;
   /// Whole-blade loads of the final step (rotor modes); refers to the RotorSetup of the run.
   std::optional<WholeBladeLoads> whole_blade;
   /// PRESCRIBED_WAKE: every wake update of the hover, and whether the last pass changed C_T and
@@ -71,8 +82,8 @@ class RotorRun {
   ~RotorRun();
   /// The hover run (or the hover start of a forward-flight case) until it settles or the step budget.
   void hover(const std::atomic<bool>& stop);
-  /// One revolution in forward flight from the hover state (nothing after a failed or stopped hover).
-  void revolution(const std::atomic<bool>& stop);
+  /// The forward-flight revolutions from the hover state (nothing after a failed or stopped hover).
+  void forward(const std::atomic<bool>& stop);
   const Outcome& outcome() const;
   Outcome finish();  ///< the outcome, moved out (the run is done)
 
@@ -82,7 +93,7 @@ class RotorRun {
   std::unique_ptr<State> s_;
 };
 
-/// Hover start, then one revolution in forward flight when r.advance_ratio > 0; files into out.
+/// Hover start, then the forward-flight revolutions when r.advance_ratio > 0; files into out.
 /// @pre r outlives the returned Outcome (its whole_blade loads read the setup).
 Outcome run_rotor(const RotorSetup& r, const std::filesystem::path& out, const std::atomic<bool>& stop);
 

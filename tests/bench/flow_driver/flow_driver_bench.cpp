@@ -83,7 +83,7 @@ void BM_ForwardRevolution(benchmark::State& state) {
     run.hover(stop);
     const int before = run.outcome().steps;
     state.ResumeTiming();
-    run.revolution(stop);
+    run.forward(stop);
     state.PauseTiming();
     o = run.finish();
     revolution_steps = o.steps - before;

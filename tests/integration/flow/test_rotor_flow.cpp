@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <regex>
 
 #include "../coupling/process_runner.hpp"
@@ -265,6 +266,41 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"missing_file", {kSource + "/cases/no_such_case.pbtxt"}, "cannot open"}),
     [](const auto& info) { return std::string(info.param.label); });
 
+// Revolutions until the march is periodic: after the switch-on the blade thrust of a revolution differs
+// from the one before, azimuth by azimuth, by 18 % of its peak; one revolution later by 0.2 %, and the
+// march stops there (tolerance 1 %). The rotor C_T reported is the last revolution's mean (history.csv).
+TEST(RotorFlow, ForwardFlightMarchesUntilTheBladeThrustRepeats) {
+  const auto dir = temp_dir("rotor-flow-periodic");
+  auto p = run_flow({kSource + "/tests/integration/flow/tiny_forward_periodic.pbtxt", "--out",
+                     (dir / "run").string(), "--threads", "1"},
+                    dir / "log", 120);
+  ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+  const auto f = parse_json(dir / "run" / "summary.json").fields();
+  ASSERT_EQ(f.at("revolutions").number_value(), 3) << f.at("stop_reason").string_value();
+  EXPECT_NE(f.at("stop_reason").string_value().find("periodic"), std::string::npos);
+  EXPECT_EQ(f.at("steps").number_value(), 300 + 3 * 1200);
+  const auto& per = f.at("revolution_periodicity").list_value().values();
+  const auto& ct = f.at("revolution_ct").list_value().values();
+  ASSERT_EQ(per.size(), 3u);
+  ASSERT_EQ(ct.size(), 3u);
+  EXPECT_EQ(per[0].kind_case(), google::protobuf::Value::kNullValue);  // nothing to compare the first with
+  std::printf("periodicity %.3g then %.3g; C_T per revolution %.6f %.6f %.6f\n", per[1].number_value(),
+              per[2].number_value(), ct[0].number_value(), ct[1].number_value(), ct[2].number_value());
+  EXPECT_GT(per[1].number_value(), 0.01);
+  EXPECT_LT(per[2].number_value(), 0.01);
+  EXPECT_LT(per[2].number_value(), 0.1 * per[1].number_value());  // the transient decays
+  EXPECT_DOUBLE_EQ(f.at("ct").number_value(), ct[2].number_value());
+
+  // The last revolution's mean from the per-step history (N_b x blade thrust / rho A (Omega R)^2)
+  const auto h = read_csv(dir / "run" / "history.csv");
+  ASSERT_EQ(h.size(), 3900u);
+  double mean = 0;
+  for (std::size_t n = h.size() - 1200; n < h.size(); ++n) mean += h[n][4] / 1200.0;
+  const double omega_r = f.at("omega_rad_s").number_value() * 1.143;
+  const double qa = 1.225 * std::numbers::pi * 1.143 * 1.143 * omega_r * omega_r;
+  EXPECT_NEAR(2 * mean / qa, ct[2].number_value(), 1e-9 * ct[2].number_value());
+}
+
 TEST(RotorFlow, ForwardFlightMarchesOneRevolutionAfterTheHoverStart) {
   const auto dir = temp_dir("rotor-flow-forward");
   auto p = run_flow({kSource + "/tests/integration/flow/tiny_forward.pbtxt", "--out", (dir / "run").string(),
@@ -274,6 +310,8 @@ TEST(RotorFlow, ForwardFlightMarchesOneRevolutionAfterTheHoverStart) {
   const auto f = parse_json(dir / "run" / "summary.json").fields();
   EXPECT_EQ(f.at("mode").string_value(), "forward_flight");
   EXPECT_EQ(f.at("steps").number_value(), 10 + 600);
+  EXPECT_EQ(f.at("revolutions").number_value(), 1);  // numerics.forward_revolutions' default
+  EXPECT_EQ(f.at("stop_reason").string_value(), "1 revolution in forward flight");
   // Symmetric section at zero pitch: no lift; measured |C_T| ~ 6e-8 (a 4 deg collective gives ~2e-3).
   EXPECT_LT(std::abs(f.at("ct").number_value()), 1e-6);
 
@@ -344,7 +382,8 @@ TEST(RotorFlow, CyclicPitchRepitchesTheBladeEachStep) {
     return std::nan("");
   };
   std::printf("blade thrust with/without cyclic: psi 20 deg %.2f / %.2f N, psi 100 deg %.2f / %.2f N\n",
-              thrust_at(hist[0], 20), thrust_at(hist[1], 20), thrust_at(hist[0], 100), thrust_at(hist[1], 100));
+              thrust_at(hist[0], 20), thrust_at(hist[1], 20), thrust_at(hist[0], 100),
+              thrust_at(hist[1], 100));
   EXPECT_GT(thrust_at(hist[0], 20), 1.05 * thrust_at(hist[1], 20));
   EXPECT_LT(thrust_at(hist[0], 100), 0.95 * thrust_at(hist[1], 100));
 }
