@@ -930,6 +930,15 @@ void PotentialSolver::factor_row(int d, std::size_t n, double dtau, double& a, d
                       U, a, b, c);
 }
 
+// The row of far-field node b at an end of a line whose next node inward is c: delta_b - w delta_c =
+// defect, when c is b's characteristic partner (else b keeps its identity row).
+void PotentialSolver::far_field_end_row(const SweepBoundary& bnd, std::size_t b, std::size_t c, double& rhs,
+                                        double& off_diagonal) {
+  if (bnd.part[b] != c) return;
+  rhs = bnd.defect[b];
+  off_diagonal = -bnd.weight[b];
+}
+
 // Tridiagonal system of the line L (right-hand side from rhs_). Unsolved nodes are identity rows,
 // far-field nodes their implicit boundary row; a cut row's ghost coupling is left out (lagged).
 void PotentialSolver::assemble_line(int d, double dtau, const SweepBoundary& bnd, SweepLine& L) const {
@@ -946,13 +955,10 @@ void PotentialSolver::assemble_line(int d, double dtau, const SweepBoundary& bnd
       L.A[m] = 0.0;
       L.B[m] = 1.0;
       L.C[m] = 0.0;
-      if (m == 0 && len > 1 && bnd.part[n] == L.nodes[1]) {
-        L.R[m] = bnd.defect[n];
-        L.C[m] = -bnd.weight[n];
-      } else if (m == len - 1 && len > 1 && bnd.part[n] == L.nodes[m - 1]) {
-        L.R[m] = bnd.defect[n];
-        L.A[m] = -bnd.weight[n];
-      }
+      if (m == 0 && len > 1)
+        far_field_end_row(bnd, n, L.nodes[1], L.R[m], L.C[m]);
+      else if (m == len - 1 && len > 1)
+        far_field_end_row(bnd, n, L.nodes[m - 1], L.R[m], L.A[m]);
       continue;
     }
     double a, b, c;
@@ -1112,13 +1118,10 @@ void PotentialSolver::far_field_factor_rows(int d, std::size_t p0, std::size_t p
     if (c == static_cast<std::size_t>(-1)) continue;  // far field Fixed: Dirichlet rows
     const int i = static_cast<int>(b % g.ni), j = static_cast<int>((b / g.ni) % (g.nj + 1)) - 1;
     const int at = d == 0 ? i : d == 1 ? j : static_cast<int>(b / stride_[2]);
-    if (at == 0 && c == b + s) {
-      rhs_[b] = bnd.defect[b];
-      fc_[b] = -bnd.weight[b];
-    } else if (at == last && c + s == b) {
-      rhs_[b] = bnd.defect[b];
-      fa_[b] = -bnd.weight[b];
-    }
+    if (at == 0)
+      far_field_end_row(bnd, b, b + s, rhs_[b], fc_[b]);
+    else if (at == last)
+      far_field_end_row(bnd, b, b - s, rhs_[b], fa_[b]);
   }
 }
 

@@ -212,6 +212,8 @@ class PotentialSolver {
   struct SweepLine;
   bool cut_column(int i, int k) const;
   void factor_row(int d, std::size_t n, double dtau, double& a, double& b, double& c) const;
+  static void far_field_end_row(const SweepBoundary& bnd, std::size_t b, std::size_t c, double& rhs,
+                                double& off_diagonal);
   void assemble_line(int d, double dtau, const SweepBoundary& bnd, SweepLine& L) const;
   void solve_line(SweepLine& L);
   void sweep_through_cut(int i, int k, double dtau, const SweepBoundary& bnd, SweepLine& L);
