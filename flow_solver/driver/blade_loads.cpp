@@ -89,15 +89,21 @@ flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads) {
 }
 
 WholeBladeLoads::BladeElement blade_element_of(const RotorSetup& r, const flow::OperatingState& op,
-                                               double psi, std::function<double(double x)> lambda_i) {
+                                               double psi, std::function<double(double x)> lambda_i,
+                                               std::vector<flow::ElasticStation> elastic) {
   flow::Atmosphere air;
   air.density = r.rho_inf;
   air.speed_of_sound = r.a_inf;
   // the inflow ratios are on the full-speed tip speed (also during the spin-up)
   const double tip_speed = r.omega_rad_s * r.radius_m;
   return [geo = r.geometry, op, psi, air, tip_speed, chord = r.chord_m, radius = r.radius_m,
-          lambda_i = std::move(lambda_i)](double at) {
-    const auto v = flow::section_velocity(geo, op, at, psi, {}, lambda_i(at / radius) * tip_speed);
+          lambda_i = std::move(lambda_i), elastic = std::move(elastic)](double at) {
+    flow::SectionMotion m;  // slopes and twist of the deformation (its rates are not applied here)
+    if (!elastic.empty()) {
+      const flow::ElasticStation e = flow::interpolate_elastic(elastic, at / chord);
+      m.flap_slope = e.w_slope, m.lag_slope = e.v_slope, m.elastic_twist = e.phi;
+    }
+    const auto v = flow::section_velocity(geo, op, at, psi, m, lambda_i(at / radius) * tip_speed);
     return span_load(at, flow::blade_element_loads(v, chord, flow::AirfoilModel{}, air, 0.25));
   };
 }

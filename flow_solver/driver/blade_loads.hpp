@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "rotor/flow/grid_motion.hpp"
 #include "rotor/flow/loads.hpp"
 #include "rotor/flow/rotor_loads.hpp"
 #include "rotor/flow/section_aero.hpp"
@@ -73,9 +74,11 @@ class WholeBladeLoads {
 flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads);
 
 /// Blade-element loads of the case's blade at azimuth psi [rad] and rotor state op, with the induced
-/// inflow ratio lambda_i(x) (positive down, on the full-speed tip speed of the setup) and no elastic
-/// motion.
+/// inflow ratio lambda_i(x) (positive down, on the full-speed tip speed of the setup) and the elastic
+/// deformation's slopes and twist (stations in chords, as the grid motion; empty: rigid). The rates of
+/// the deformation are not applied to the blade elements.
 WholeBladeLoads::BladeElement blade_element_of(const RotorSetup& r, const flow::OperatingState& op,
-                                               double psi, std::function<double(double x)> lambda_i);
+                                               double psi, std::function<double(double x)> lambda_i,
+                                               std::vector<flow::ElasticStation> elastic = {});
 
 }  // namespace rotor::flow_driver

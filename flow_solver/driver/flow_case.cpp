@@ -60,6 +60,36 @@ void add_grid_problems(const config::Case& c, bool three_d, std::vector<config::
                           "set flow.grid.tip_extension_chords > 0 (3 is typical)"));
 }
 
+// flow.elastic_motion: stations in increasing radius, the harmonic parts at the steady part's radii.
+void add_elastic_problems(const config::ElasticMotion& e, std::vector<config::Problem>& out) {
+  const std::string at = "flow.elastic_motion.";
+  if (e.steady_size() == 0 && (e.cos_psi_size() > 0 || e.sin_psi_size() > 0))
+    out.push_back(problem(at + "steady", "the once-per-revolution parts need the steady stations",
+                          "add steady { radius: ... } entries at the radii of cos_psi / sin_psi"));
+  for (int m = 1; m < e.steady_size(); ++m)
+    if (!(e.steady(m).radius() > e.steady(m - 1).radius()))
+      out.push_back(problem(at + "steady[" + std::to_string(m) + "].radius",
+                            "the stations must be in strictly increasing radius",
+                            "sort the steady stations by radius and remove duplicates"));
+  const auto harmonic = [&](const auto& list, const std::string& name) {
+    if (list.empty() || e.steady_size() == 0) return;
+    if (list.size() != e.steady_size()) {
+      out.push_back(problem(
+          at + name,
+          "has " + std::to_string(list.size()) + " stations, steady " + std::to_string(e.steady_size()),
+          "give " + name + " at every steady station (zeros where there is no motion)"));
+      return;
+    }
+    for (int m = 0; m < list.size(); ++m)
+      if (list[m].radius() != e.steady(m).radius())
+        out.push_back(problem(at + name + "[" + std::to_string(m) + "].radius",
+                              "differs from steady[" + std::to_string(m) + "].radius",
+                              "use the steady stations' radii"));
+  };
+  harmonic(e.cos_psi(), "cos_psi");
+  harmonic(e.sin_psi(), "sin_psi");
+}
+
 void add_rotor_problems(const config::Case& c, std::vector<config::Problem>& out) {
   const auto& op = c.operating();
   if (!(root_plane_m(c) > 0))
@@ -77,6 +107,7 @@ void add_rotor_problems(const config::Case& c, std::vector<config::Problem>& out
                           "PRESCRIBED_WAKE is a hover wake (axisymmetric helices); this case has "
                           "operating.advance_ratio > 0",
                           "set flow.inflow.model: DREES or PITT_PETERS, or operating.advance_ratio: 0"));
+  add_elastic_problems(c.flow().elastic_motion(), out);
   for (int m = 0; m < c.flow().load_stations_size(); ++m) {
     const double r = c.flow().load_stations(m);
     if (r < c.rotor().root_radius() || r > c.rotor().radius())
@@ -342,6 +373,17 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.periodicity_tolerance = n.forward_periodicity_tolerance();
   s.spin_up_time = n.spin_up_deg() * kDeg / s.omega_nd;
   s.cyclic_cos_rad = c.operating().cyclic_cos_deg() * kDeg;
+  const auto stations = [&](const auto& list) {
+    std::vector<flow::ElasticStation> out;
+    const double cm = c.rotor().chord();
+    for (const auto& e : list)
+      out.push_back({e.radius() / cm, e.u() / cm, e.v() / cm, e.w() / cm, e.twist_deg() * kDeg, e.v_slope(),
+                     e.w_slope()});
+    return out;
+  };
+  s.elastic_steady = stations(c.flow().elastic_motion().steady());
+  s.elastic_cos = stations(c.flow().elastic_motion().cos_psi());
+  s.elastic_sin = stations(c.flow().elastic_motion().sin_psi());
   s.cyclic_sin_rad = c.operating().cyclic_sin_deg() * kDeg;
   s.thrust_tolerance = n.hover_thrust_tolerance();
   s.residual_tolerance = n.residual_tolerance();
@@ -364,6 +406,9 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.options.step_method = flow::StepMethod::AF;
   s.options.dt = s.dpsi_rad / s.omega_nd;
   s.options.newton_iterations = n.subiterations();
+  s.options.kutta_update = n.kutta_update() == config::FlowNumerics::ONCE_PER_STEP
+                               ? flow::KuttaUpdate::OncePerStep
+                               : flow::KuttaUpdate::EverySweep;
   s.options.nu_c = n.artificial_density();
   s.options.mach_c = n.critical_mach();
   return s;

@@ -15,6 +15,7 @@
 
 #include "rotor/config/case_file.hpp"
 #include "rotor/flow/grid.hpp"
+#include "rotor/flow/grid_motion.hpp"
 #include "rotor/flow/inflow.hpp"
 #include "rotor/flow/potential_solver.hpp"
 
@@ -91,6 +92,9 @@ struct RotorSetup {
   double spin_up_time = 0.0;  ///< duration of the hover start-up ramp of the rotor speed (nd time)
   /// Cyclic pitch theta1c, theta1s [rad]: the grid (built at the collective) is re-pitched every step.
   double cyclic_cos_rad = 0.0, cyclic_sin_rad = 0.0;
+  /// flow.elastic_motion in the grid motion's units (chords, rad): steady + cos psi + sin psi parts at
+  /// the same stations (the harmonic lists empty or of the steady list's size); empty: rigid blade.
+  std::vector<flow::ElasticStation> elastic_steady, elastic_cos, elastic_sin;
   InflowModel inflow = InflowModel::kNone;
   /// kBem: hover inflow angle phi_i(r) (BEM with Prandtl tip loss), rotor.root_radius .. tip; else empty.
   std::vector<double> inflow_r_m, inflow_angle_rad;

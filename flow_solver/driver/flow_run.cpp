@@ -73,7 +73,7 @@ StepState step_state(const RotorSetup& r, double t_next, double mu) {
   s.op = r.operating;
   s.op.omega *= s.speed;
   s.op.mu = mu;
-  s.op.theta1c *= s.speed;  // the cyclic follows the rotor speed in the start (as PitchSchedule)
+  s.op.theta1c *= s.speed;  // the cyclic follows the rotor speed in the start (as MotionSchedule)
   s.op.theta1s *= s.speed;
   return s;
 }
@@ -153,6 +153,9 @@ class March {
     return true;
   }
 
+  /// The elastic deformation the grid was moved to for the coming step (for the blade elements).
+  void set_elastic(std::vector<flow::ElasticStation> e) { elastic_ = std::move(e); }
+
   /// One time step at the current frame; false when the solver failed (NaN or divergence).
   bool step(flow::PotentialSolver& s, Outcome& o, const StepState& st) {
     std::vector<flow::IterationRecord> h;
@@ -186,7 +189,7 @@ class March {
   /// torque and flap moment, recorded at the step's azimuth for the inflow forcing.
   void whole_blade_loads(const flow::PotentialSolver& s, Outcome& o, const StepState& st) {
     o.whole_blade.emplace(span_loads(flow::section_loads(s, o.lo)),
-                          blade_element_of(r_, st.op, st.psi, inflow_.field(st.psi, st.speed)));
+                          blade_element_of(r_, st.op, st.psi, inflow_.field(st.psi, st.speed), elastic_));
     last_ = integrate(o.whole_blade->at(o.whole_blade->stations(r_.root_radius_m, 0.25 * r_.chord_m)));
     last_psi_ = st.psi;
     record_.record(st.psi, last_);
@@ -231,36 +234,75 @@ class March {
   std::ofstream history_, inflow_log_;
   RotorInflow inflow_;
   AzimuthLoads record_;
-  flow::BladeLoadIntegrals last_;  // one blade, last step
+  flow::BladeLoadIntegrals last_;              // one blade, last step
+  std::vector<flow::ElasticStation> elastic_;  // of the coming step
   double last_psi_ = 0.0;
   std::vector<double> thrust_;  // rotor thrust (N_b x blade) per step
   int window_ = 1;
   double thrust_floor_ = 0.0;
 };
 
-/// Cyclic pitch theta1c cos psi + theta1s sin psi applied by re-pitching the blade grid about the pitch
-/// axis (sheared: the outer boundaries stay fixed) at the end of the coming step, psi = Omega t there.
-class PitchSchedule {
+/// The blade's motion relative to the blade frame: cyclic pitch theta1c cos psi + theta1s sin psi and
+/// the elastic deformation (RotorRun::set_elastic_motion, by default the case's flow.elastic_motion),
+/// applied by moving the blade grid (sheared: the outer boundaries stay fixed) to its position at the
+/// end of the coming step, psi there.
+class MotionSchedule {
  public:
-  PitchSchedule(const RotorSetup& r, const flow::Grid& g)
-      : r_(r), ref_(g), weight_(flow::shearing_weights(g)) {}
-  bool active() const { return r_.cyclic_cos_rad != 0 || r_.cyclic_sin_rad != 0; }
-  /// amplitude: fraction of the cyclic applied (it follows the rotor speed during the spin-up, or the
-  /// first step would re-pitch the blade impulsively).
-  void apply(flow::PotentialSolver& s, double psi, double amplitude) const {
-    if (!active()) return;
+  MotionSchedule(const RotorSetup& r, const flow::Grid& g)
+      : r_(r), ref_(g), weight_(flow::shearing_weights(g)) {
+    if (!r.elastic_steady.empty()) elastic_ = [&r](double psi) { return case_deformation(r, psi); };
+    steady_ =
+        r.cyclic_cos_rad == 0 && r.cyclic_sin_rad == 0 && r.elastic_cos.empty() && r.elastic_sin.empty();
+  }
+  void set_elastic(ElasticMotionFn f) {
+    elastic_ = std::move(f);
+    steady_ = false;
+    at_rest_ = false;
+  }
+  bool active() const { return r_.cyclic_cos_rad != 0 || r_.cyclic_sin_rad != 0 || elastic_; }
+  /// amplitude: fraction of the motion applied (it follows the rotor speed during the spin-up, or the
+  /// first step would move the blade impulsively).
+  void apply(flow::PotentialSolver& s, double psi, double amplitude) {
+    if (!active() || at_rest_) return;
+    // a steady deformation, once wholly applied, leaves the grid where it is: no metrics to rebuild
+    at_rest_ = steady_ && amplitude == 1.0;
     flow::BladeMotion m;
     m.pitch = amplitude * (r_.cyclic_cos_rad * std::cos(psi) + r_.cyclic_sin_rad * std::sin(psi));
+    if (elastic_) m.elastic = scaled(elastic_(psi), amplitude);
     s.set_grid_positions(flow::deformed_positions(ref_, m, weight_));
+    applied_ = std::move(m.elastic);
   }
+  /// The elastic deformation of the last apply() (empty for a rigid blade).
+  const std::vector<flow::ElasticStation>& elastic() const { return applied_; }
 
  private:
+  static std::vector<flow::ElasticStation> case_deformation(const RotorSetup& r, double psi) {
+    std::vector<flow::ElasticStation> e = r.elastic_steady;
+    const auto add = [&](const std::vector<flow::ElasticStation>& h, double f) {
+      for (std::size_t m = 0; m < h.size(); ++m) {
+        e[m].u += f * h[m].u, e[m].v += f * h[m].v, e[m].w += f * h[m].w, e[m].phi += f * h[m].phi;
+        e[m].v_slope += f * h[m].v_slope, e[m].w_slope += f * h[m].w_slope;
+      }
+    };
+    add(r.elastic_cos, std::cos(psi));
+    add(r.elastic_sin, std::sin(psi));
+    return e;
+  }
+  static std::vector<flow::ElasticStation> scaled(std::vector<flow::ElasticStation> e, double f) {
+    for (auto& s : e) s.u *= f, s.v *= f, s.w *= f, s.phi *= f, s.v_slope *= f, s.w_slope *= f;
+    return e;
+  }
+
   const RotorSetup& r_;
   flow::Grid ref_;
   std::vector<double> weight_;
+  ElasticMotionFn elastic_;
+  std::vector<flow::ElasticStation> applied_;
+  bool steady_ = false;   // the motion does not depend on the azimuth
+  bool at_rest_ = false;  // a steady motion wholly applied
 };
 
-void march_hover(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
+void march_hover(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome& o,
                  const std::atomic<bool>& stop) {
   Progress progress(r.hover_steps);
   o.stop_reason = "step budget (numerics.hover_steps)";
@@ -281,7 +323,8 @@ void march_hover(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outc
       o.solver->set_frame(f);
     }
     m.apply_inflow(*o.solver, st);
-    pitch.apply(*o.solver, st.psi, st.speed);
+    motion.apply(*o.solver, st.psi, st.speed);
+    m.set_elastic(motion.elastic());
     if (!m.step(*o.solver, o, st)) {
       o.stop_reason = std::string("solver ") + flow::to_string(o.status);
       return;
@@ -324,7 +367,7 @@ double periodicity(const std::vector<BladeLoads>& now, const std::vector<BladeLo
 
 /// One revolution in forward flight, the blade loads of every step into loads (sized to the
 /// revolution); false when the solver failed or the march was interrupted.
-bool march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
+bool march_revolution(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome& o,
                       const std::atomic<bool>& stop, int rev, std::vector<BladeLoads>& loads) {
   const int steps = static_cast<int>(loads.size());
   Progress progress(steps * r.forward_revolutions);
@@ -340,7 +383,8 @@ bool march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m,
     f.hub_velocity = hub_velocity(r, st.psi);
     o.solver->set_frame(f);
     m.apply_inflow(*o.solver, st);
-    pitch.apply(*o.solver, st.psi, 1.0);
+    motion.apply(*o.solver, st.psi, 1.0);
+    m.set_elastic(motion.elastic());
     if (!m.step(*o.solver, o, st)) {
       o.stop_reason = std::string("solver ") + flow::to_string(o.status);
       return false;
@@ -353,12 +397,12 @@ bool march_revolution(const RotorSetup& r, const PitchSchedule& pitch, March& m,
 
 /// The forward-flight revolutions from the hover state: each one's mean loads and periodicity into
 /// o.revolutions; the blade loads of the outcome are the last revolution's means.
-void march_forward(const RotorSetup& r, const PitchSchedule& pitch, March& m, Outcome& o,
+void march_forward(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome& o,
                    const std::atomic<bool>& stop) {
   const int steps = static_cast<int>(std::lround(2 * std::numbers::pi / r.dpsi_rad));
   std::vector<BladeLoads> loads(steps), before;
   for (int rev = 0; rev < r.forward_revolutions; ++rev) {
-    if (!march_revolution(r, pitch, m, o, stop, rev, loads)) return;
+    if (!march_revolution(r, motion, m, o, stop, rev, loads)) return;
     Outcome::Revolution rv;
     for (const BladeLoads& b : loads) rv.mean.thrust += b.thrust / steps, rv.mean.torque += b.torque / steps;
     if (!before.empty()) rv.periodicity = periodicity(loads, before, blade_thrust_floor(r));
@@ -401,10 +445,10 @@ double blade_azimuth(const RotorSetup& r, double t) {
 }
 
 struct RotorRun::State {
-  State(const RotorSetup& r, const flow::Grid& g, const fs::path& out) : m(r, g, out), pitch(r, g) {}
+  State(const RotorSetup& r, const flow::Grid& g, const fs::path& out) : m(r, g, out), motion(r, g) {}
   Outcome o;
   March m;
-  PitchSchedule pitch;
+  MotionSchedule motion;
 };
 
 RotorRun::RotorRun(const RotorSetup& r, const fs::path& out) : r_(r) {
@@ -421,10 +465,13 @@ RotorRun::RotorRun(const RotorSetup& r, const fs::path& out) : r_(r) {
 
 RotorRun::~RotorRun() = default;
 
-void RotorRun::hover(const std::atomic<bool>& stop) { march_hover(r_, s_->pitch, s_->m, s_->o, stop); }
+void RotorRun::set_elastic_motion(ElasticMotionFn f) { s_->motion.set_elastic(std::move(f)); }
+
+void RotorRun::hover(const std::atomic<bool>& stop) { march_hover(r_, s_->motion, s_->m, s_->o, stop); }
 
 void RotorRun::forward(const std::atomic<bool>& stop) {
-  if (!s_->o.failed() && s_->o.stop_reason != "interrupted") march_forward(r_, s_->pitch, s_->m, s_->o, stop);
+  if (!s_->o.failed() && s_->o.stop_reason != "interrupted")
+    march_forward(r_, s_->motion, s_->m, s_->o, stop);
 }
 
 const Outcome& RotorRun::outcome() const { return s_->o; }

@@ -10,7 +10,10 @@
 //     average of the one blade. From the second revolution on, its periodicity (the blade thrust against
 //     the revolution before, azimuth by azimuth) is reported, and the march stops early once it is within
 //     numerics.forward_periodicity_tolerance (when > 0).
-//   every step: the induced inflow (flow_inflow.hpp) is advanced and applied before the solve, and the
+//   every step: the cyclic pitch and the elastic deformation (flow.elastic_motion, or the function given
+//     to RotorRun::set_elastic_motion) move the blade grid to the step's end position (the grid
+//     velocities follow from the positions); the induced inflow (flow_inflow.hpp) is advanced and applied
+//     before the solve, and the
 //     whole-blade loads (blade_loads.hpp: CFD, blade elements inboard of the root plane) give thrust,
 //     torque and the inflow forcing after it.
 // Files written while marching: residual.csv, history.csv (step,time_nd,azimuth_deg,mu,blade_thrust_N,
@@ -29,6 +32,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,12 +78,19 @@ flow::LoadOptions rotor_load_options(const RotorSetup& r);
 /// spin-up ramp (half its duration's worth of azimuth is lost to it), Omega t without a ramp.
 double blade_azimuth(const RotorSetup& r, double t);
 
+/// The blade's elastic deformation at azimuth psi [rad] in the grid motion's units (stations in chords,
+/// flow::ElasticStation), for the end of the coming step.
+using ElasticMotionFn = std::function<std::vector<flow::ElasticStation>(double psi)>;
+
 /// The march in its two parts (the benchmarks time them apart).
 class RotorRun {
  public:
   /// Builds the blade grid and the solver at rest; opens the run files in out.
   RotorRun(const RotorSetup& r, const std::filesystem::path& out);
   ~RotorRun();
+  /// Replaces the case's flow.elastic_motion: f gives the deformation for each coming step (a structural
+  /// solution, say); the grid follows it through the moving-grid machinery.
+  void set_elastic_motion(ElasticMotionFn f);
   /// The hover run (or the hover start of a forward-flight case) until it settles or the step budget.
   void hover(const std::atomic<bool>& stop);
   /// The forward-flight revolutions from the hover state (nothing after a failed or stopped hover).

@@ -1234,10 +1234,12 @@ void PotentialSolver::relax_fold_nodes() {
   }
 }
 
-void PotentialSolver::project(bool steady) {
+// kutta: update the circulation (Kutta condition and its convection along the wake) before the cut
+// jumps are enforced; false holds it (the sub-iterations of a time step).
+void PotentialSolver::project(bool steady, bool kutta) {
   ScopedTimer timer(times_.boundary);
   apply_boundary_conditions(steady);
-  update_circulation(steady);
+  if (kutta) update_circulation(steady);
   enforce_cut_jumps();
   update_ghost_phi();
 }
@@ -1372,7 +1374,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
       status = SolveStatus::Ok;
     }
   }
-  bool evaluated = false;  // the residual of the final state is already evaluated (converged break)
+  bool evaluated = false;  // the sub-iterations stopped on the residual drop (no final-update check)
   double dphi_first = -1, dphi_last = 0;
   for (int p = 0; !use_newton && p < opt_.newton_iterations; ++p) {
     IterationRecord rec;
@@ -1397,13 +1399,15 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     dphi_last = rec.dphi_max;
     if (dphi_first < 0) dphi_first = std::max(dphi_last, 1e-300);
     if (history) history->push_back(rec);
-    project(false);
+    const bool kutta = opt_.kutta_update == KuttaUpdate::EverySweep;  // else held (SolverOptions)
+    project(false, kutta);
     if (aa.depth() > 0) {
       aa.mix(x, phi_);
-      project(false);
+      project(false, kutta);
     }
   }
-  if (status == SolveStatus::Ok && !use_newton && !evaluated) {
+  if (status == SolveStatus::Ok && !use_newton) {
+    project(false);  // Gamma^{n+1} (Kutta and wake convection) and the cut jumps it sets
     // The final state needs its density (for the mass term of the next step) but not its flux
     // balance: the next step evaluates that on the moved grid anyway. A growing correction stands in
     // for a growing residual.
@@ -1411,7 +1415,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
       ScopedTimer timer(times_.residual);
       compute_density(false);
     }
-    status = check_final_update(backup, dphi_first, dphi_last);
+    if (!evaluated) status = check_final_update(backup, dphi_first, dphi_last);
   }
   if (status != SolveStatus::Ok) {
     // roll the time levels back so the caller can retry with a smaller step

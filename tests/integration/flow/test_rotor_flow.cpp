@@ -263,7 +263,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"rpm_not_number", {kHover, "--rpm", "fast"}, "--rpm"},
         BadInput{"rpm_in_2d", {kAirfoil, "--rpm", "1000"}, "--rpm"},
         BadInput{"threads", {kHover, "--threads", "0"}, "--threads"},
-        BadInput{"missing_file", {kSource + "/cases/no_such_case.pbtxt"}, "cannot open"}),
+        BadInput{"missing_file", {kSource + "/cases/no_such_case.pbtxt"}, "cannot open"},
+        // two problems of one file, both reported
+        BadInput{"elastic_order",
+                 {kSource + "/tests/data/bad_cases/elastic_motion_problems.pbtxt"},
+                 "flow.elastic_motion.steady[1].radius"},
+        BadInput{"elastic_harmonic",
+                 {kSource + "/tests/data/bad_cases/elastic_motion_problems.pbtxt"},
+                 "flow.elastic_motion.cos_psi"}),
     [](const auto& info) { return std::string(info.param.label); });
 
 // Revolutions until the march is periodic: after the switch-on the blade thrust of a revolution differs
@@ -299,6 +306,39 @@ TEST(RotorFlow, ForwardFlightMarchesUntilTheBladeThrustRepeats) {
   const double omega_r = f.at("omega_rad_s").number_value() * 1.143;
   const double qa = 1.225 * std::numbers::pi * 1.143 * 1.143 * omega_r * omega_r;
   EXPECT_NEAR(2 * mean / qa, ct[2].number_value(), 1e-9 * ct[2].number_value());
+}
+
+// numerics.kutta_update ONCE_PER_STEP at twice the step: the tiny lifting forward case at 0.6 deg steps
+// with 4 sub-iterations keeps a 35/rev circulation oscillation when the Kutta circulation is updated
+// after every sweep (periodicity 0.087, torque 4.03 N m), and is periodic with it held within the step;
+// its last revolution then matches the 0.3 deg run (tiny_forward_periodic.pbtxt). Measured: periodicity
+// 1.1e-3, C_T within 0.01 %, C_Q within 0.1 %.
+TEST(RotorFlow, KuttaOncePerStepMakesTheLargerStepPeriodic) {
+  const auto dir = temp_dir("rotor-flow-kutta");
+  std::string text = read_text(kSource + "/tests/integration/flow/tiny_forward.pbtxt");
+  text.replace(text.find("hover_steps: 10"), 15,
+               "hover_steps: 10 kutta_update: ONCE_PER_STEP forward_revolutions: 3");
+  const fs::path cfg = dir / "coarse.pbtxt";
+  std::ofstream(cfg) << text;
+  auto p =
+      run_flow({cfg.string(), "--collective-deg", "4", "--out", (dir / "coarse").string(), "--threads", "1"},
+               dir / "coarse.log", 120);
+  ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+  auto q = run_flow({kSource + "/tests/integration/flow/tiny_forward_periodic.pbtxt", "--out",
+                     (dir / "fine").string(), "--threads", "1"},
+                    dir / "fine.log", 120);
+  ASSERT_EQ(q.exit_code(), 0) << q.stderr_text();
+  const auto c = parse_json(dir / "coarse" / "summary.json").fields();
+  const auto f = parse_json(dir / "fine" / "summary.json").fields();
+  const auto& per = c.at("revolution_periodicity").list_value().values();
+  ASSERT_EQ(per.size(), 3u);
+  std::printf(
+      "0.6 deg, Kutta once per step: periodicity %.2e; C_T %.6f vs %.6f, C_Q %.3e vs %.3e at 0.3 deg\n",
+      per[2].number_value(), c.at("ct").number_value(), f.at("ct").number_value(), c.at("cq").number_value(),
+      f.at("cq").number_value());
+  EXPECT_LT(per[2].number_value(), 1e-2);
+  EXPECT_NEAR(c.at("ct").number_value(), f.at("ct").number_value(), 2e-3 * f.at("ct").number_value());
+  EXPECT_NEAR(c.at("cq").number_value(), f.at("cq").number_value(), 1e-2 * f.at("cq").number_value());
 }
 
 TEST(RotorFlow, ForwardFlightMarchesOneRevolutionAfterTheHoverStart) {
@@ -386,4 +426,97 @@ TEST(RotorFlow, CyclicPitchRepitchesTheBladeEachStep) {
               thrust_at(hist[1], 100));
   EXPECT_GT(thrust_at(hist[0], 20), 1.05 * thrust_at(hist[1], 20));
   EXPECT_LT(thrust_at(hist[0], 100), 0.95 * thrust_at(hist[1], 100));
+}
+
+namespace {
+
+/// The "Points" DataArray of a .vts file (x, y, z per point).
+std::vector<double> vts_points(const fs::path& p) {
+  const std::string xml = read_text(p);
+  const std::size_t at = xml.find("Name=\"Points\"");
+  EXPECT_NE(at, std::string::npos) << p;
+  const std::size_t begin = xml.find('>', at) + 1, end = xml.find("</DataArray>", begin);
+  std::istringstream values(xml.substr(begin, end - begin));
+  std::vector<double> out;
+  for (double v; values >> v;) out.push_back(v);
+  return out;
+}
+
+/// tiny_hover lifting: collective_deg, 0.3 deg steps marched to a settled thrust; extra goes into flow.
+fs::path lifting_hover(const fs::path& dir, const std::string& name, double collective,
+                       const std::string& extra) {
+  std::string text = read_text(kHover);
+  text.replace(text.find("collective_deg: 0"), 17, "collective_deg: " + std::to_string(collective));
+  text.replace(text.find("azimuth_step_deg: 0.15"), 22, "azimuth_step_deg: 0.3");
+  text.replace(text.find("hover_steps: 30"), 15, "hover_steps: 3000");
+  text.replace(text.rfind('}'), 1, extra + "\n}");
+  const fs::path cfg = dir / (name + ".pbtxt");
+  std::ofstream(cfg) << text;
+  const fs::path run = dir / name;
+  auto p = run_flow({cfg.string(), "--out", run.string(), "--threads", "1"}, dir / (name + ".log"), 120);
+  EXPECT_EQ(p.exit_code(), 0) << p.stderr_text();
+  return run;
+}
+
+}  // namespace
+
+// flow.elastic_motion moves the blade through the moving grid. A uniform steady elastic twist of 2 deg
+// on a 2 deg collective puts the blade surface exactly where a 4 deg collective builds it (surface.vts),
+// and the blade elements of the root blend take the twist too. The thrust rises by 0.98 of the
+// collective's increment, not all of it: the sheared grid turns the planar wake cut with the blade only
+// near the trailing edge and leaves its far part at 2 deg, so the wake sheet that stands for the induced
+// flow lies higher (the 2-D sheared-grid test finds -0.84 % in cl, test_grid_motion.cpp).
+TEST(RotorFlow, SteadyElasticTwistMovesTheSurfaceToTheCollectiveGeometry) {
+  const auto dir = temp_dir("rotor-flow-elastic");
+  const fs::path c2 = lifting_hover(dir, "collective2", 2, "");
+  const fs::path c4 = lifting_hover(dir, "collective4", 4, "");
+  const fs::path e2 =
+      lifting_hover(dir, "twist2", 2, "elastic_motion { steady { radius: 0.6 twist_deg: 2 } }");
+  const auto a = vts_points(c4 / "surface.vts"), b = vts_points(e2 / "surface.vts");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  double gap = 0;
+  for (std::size_t n = 0; n < a.size(); ++n) gap = std::max(gap, std::abs(a[n] - b[n]));
+  EXPECT_LT(gap, 1e-6);  // m; the VTK file keeps 9 digits
+  const double ct2 = parse_json(c2 / "summary.json").fields().at("ct").number_value();
+  const double ct4 = parse_json(c4 / "summary.json").fields().at("ct").number_value();
+  const double cte = parse_json(e2 / "summary.json").fields().at("ct").number_value();
+  const double share = (cte - ct2) / (ct4 - ct2);
+  std::printf("surface gap %.1e m; C_T collective 2 / 2 + twist 2 / 4 deg: %.6f %.6f %.6f (share %.3f)\n",
+              gap, ct2, cte, ct4, share);
+  EXPECT_GT(share, 0.95);
+  EXPECT_LT(share, 1.0);
+}
+
+// A once-per-revolution elastic twist is the same motion as the cyclic pitch: both rotate every node by
+// its shearing weight times the angle about the pitch axis, grown with the rotor speed in the spin-up.
+// cyclic_hover.pbtxt with theta1c 2 deg against theta1c 0 plus cos_psi twist 2 deg: the same blade thrust
+// at every step (the tiny case has no blade elements inboard of its root plane, which take the cyclic).
+TEST(RotorFlow, OncePerRevolutionElasticTwistEqualsCyclicPitch) {
+  const auto dir = temp_dir("rotor-flow-elastic-cyclic");
+  std::vector<std::vector<std::vector<double>>> hist;
+  for (const bool elastic : {false, true}) {
+    std::string text = read_text(kSource + "/tests/integration/flow/cyclic_hover.pbtxt");
+    if (elastic) {
+      text.replace(text.find("cyclic_cos_deg: 2"), 17, "cyclic_cos_deg: 0");
+      text.replace(text.rfind('}'), 1,
+                   "elastic_motion { steady { radius: 0.6 } cos_psi { radius: 0.6 twist_deg: 2 } }\n}");
+    }
+    const fs::path cfg = dir / (elastic ? "elastic.pbtxt" : "cyclic.pbtxt");
+    std::ofstream(cfg) << text;
+    const fs::path run = dir / (elastic ? "elastic" : "cyclic");
+    auto p = run_flow({cfg.string(), "--out", run.string(), "--threads", "1"}, dir / "log", 120);
+    ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+    hist.push_back(read_csv(run / "history.csv"));
+  }
+  ASSERT_EQ(hist[0].size(), hist[1].size());
+  ASSERT_GT(hist[0].size(), 100u);
+  double worst = 0, peak = 0;
+  for (std::size_t n = 0; n < hist[0].size(); ++n) {
+    worst = std::max(worst, std::abs(hist[1][n][4] - hist[0][n][4]));
+    peak = std::max(peak, std::abs(hist[0][n][4]));
+  }
+  std::printf("cyclic against elastic twist: largest blade-thrust difference %.2e N of %.1f N\n", worst,
+              peak);
+  EXPECT_LT(worst, 1e-9 * peak);
 }

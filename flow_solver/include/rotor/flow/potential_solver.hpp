@@ -20,9 +20,10 @@
 // 3-D: C-H blade grids (root plane dPhi/dr = 0, far field on the outer radial plane, tip-slit fold with
 // a zero-volume flux balance); each cut point has one equation (mean of its two storage nodes'
 // balances), so the AF sub-iterations converge on lifting blades (measured: 8 deg hover, ||N|| down
-// 3e-5 in 48 Anderson-accelerated sweeps; 7e-7 with implicit_cut). The Kutta circulation is
-// explicit within the sweeps: lifting steps beyond dt ~ 0.2 c/a_inf are unstable (the wake circulation
-// oscillates); rotor steps of 0.25-1 deg are below that.
+// 3e-5 in 48 Anderson-accelerated sweeps; 7e-7 with implicit_cut). The Kutta circulation is explicit
+// within the sweeps (SolverOptions::kutta_update); steps beyond dt ~ 0.2-0.25 c/a_inf diverge on the
+// reference grid (docs/status.md: the trailing-edge pair near the tip and the tip-slit fold region,
+// where the sub-iterations barely converge).
 //
 // Call sequence:
 //   PotentialSolver s(grid, frame, options);
@@ -54,6 +55,13 @@ enum class SteadyMethod : std::uint8_t {
   PseudoTime,  ///< cycled pseudo-time steps of the AF scheme (any grid)
 };
 
+/// When step() updates the Kutta circulation (and its convection along the wake) in its AF
+/// sub-iterations.
+enum class KuttaUpdate : std::uint8_t {
+  EverySweep,   ///< after every sweep and Anderson mix: the circulation of the new level is iterated
+  OncePerStep,  ///< held within the sub-iterations, updated from the solved step (one step behind)
+};
+
 /// Solution method of the implicit system of one physical time step (step()).
 enum class StepMethod : std::uint8_t {
   Newton,  ///< 2-D: Newton with the coloured FD Jacobian and sparse LU (robust at any dt); AF in 3-D
@@ -79,6 +87,14 @@ struct SolverOptions {
   /// destabilises antisymmetric modes at larger steps (non-lifting hover, dt 0.1, wall spacing 0.004:
   /// |cn| grew to 10 within 50 deg), so it is off by default.
   bool implicit_cut = false;
+  /// EverySweep: each new Kutta value shifts the whole near-wake jump, which the next sweep meets as a
+  /// forcing; with few sub-iterations at larger steps that leaves a spanwise-alternating circulation
+  /// mode on the outer blade (tiny forward case, dt 0.21 c/a_inf, 4 sub-iterations: a 35/rev thrust
+  /// oscillation of 9 %, torque 18 % high). OncePerStep removes it there (periodic to 1e-3, loads within
+  /// 0.06 % of half the step) at the price of a circulation one step behind, but the transonic
+  /// prescribed-wake hover (Caradonna-Tung 2500 rpm) then fails to settle; so EverySweep stays the
+  /// default (docs/status.md).
+  KuttaUpdate kutta_update = KuttaUpdate::EverySweep;
   double nu_c = 1.5;      ///< artificial density coefficient C
   double mach_c = 0.95;   ///< switching Mach number M_c
   bool bias_span = true;  ///< also bias density in zeta (3-D)
@@ -252,7 +268,7 @@ class PotentialSolver {
                            std::vector<IterationRecord>* history);
   void finish_steady();
   /// Boundary values, Kutta/circulation, cut jumps and ghosts from the current Phi.
-  void project(bool steady);
+  void project(bool steady, bool kutta = true);
   SolveStatus check_and_restore(const NodeArray& backup, double res0, double res);
   /// After the last sub-iteration of a step: Phi and rho finite and the last correction not grown
   /// past divergence_limit times the first; otherwise Phi is restored from backup.
