@@ -1374,7 +1374,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
       status = SolveStatus::Ok;
     }
   }
-  bool evaluated = false;  // the sub-iterations stopped on the residual drop (no final-update check)
+  bool evaluated = false;  // stopped on the residual drop: the density is that of the last evaluation
   double dphi_first = -1, dphi_last = 0;
   for (int p = 0; !use_newton && p < opt_.newton_iterations; ++p) {
     IterationRecord rec;
@@ -1407,11 +1407,12 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     }
   }
   if (status == SolveStatus::Ok && !use_newton) {
-    project(false);  // Gamma^{n+1} (Kutta and wake convection) and the cut jumps it sets
+    const bool held = opt_.kutta_update == KuttaUpdate::OncePerStep;
+    if (held) project(false);  // Gamma^{n+1} (Kutta and wake convection) and the cut jumps it sets
     // The final state needs its density (for the mass term of the next step) but not its flux
     // balance: the next step evaluates that on the moved grid anyway. A growing correction stands in
     // for a growing residual.
-    {
+    if (held || !evaluated) {
       ScopedTimer timer(times_.residual);
       compute_density(false);
     }
