@@ -302,6 +302,37 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
   check_table25_with_inflow(true);
 }
 
+// The settled transonic hover must stay settled when marched on. It does not: the Table 25 case with BEM
+// inflow and the stop test off keeps 946 N and ||N|| 0.03 to step ~1800, then the residual grows (0.077
+// at step 2200, 0.16 at 2800, 0.77 at 3400, 1.2 at 4000) and the thrust wanders (1077 N at 3400, 1196 N
+// at 4000, 523 N at 4600). The growth sits on the tip-slit cut pair next to the fold (i = ni/2 +- 1, j = 0)
+// of the planes outboard of the tip, k 22-29, where the flow relative to the grid is supersonic; the
+// kutta_update option does not change it, and the subcritical Table 17 case marched to 7000 steps stays at
+// 238.7 N, ||N|| 0.011. The default stop test ends the validation runs at ~1430-1540 steps, before it
+// shows; the prescribed-wake run that needs a sixth wake update (from ~3400 steps) is caught by it.
+TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmStaysSettledWhenMarchedOn) {
+  std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
+  const std::string from = "numerics { far_field: CHARACTERISTIC }";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(),
+               "numerics { far_field: CHARACTERISTIC hover_steps: 4000 hover_thrust_tolerance: 0 }");
+  const std::string data = "\"../../shared/";
+  if (text.find(data) != std::string::npos)
+    text.replace(text.find(data), data.size(), "\"" + (fs::path(ROTOR_SHARED_DIR) / "").string());
+  const fs::path cfg = rotor::testing::temp_dir("ct-2500-long-case") / "case.pbtxt";
+  std::ofstream(cfg) << text;
+  const FlowRun run = run_flow("ct-2500-long", cfg, {});
+  ASSERT_EQ(run.exit_code, 0) << run.log;
+  const auto h = rotor::testing::read_csv(run.dir / "history.csv");
+  ASSERT_EQ(h.size(), 4000u);
+  const auto& settled = h[1499];  // step,time_nd,azimuth_deg,mu,blade_thrust_N,blade_torque_Nm,residual_l2
+  const auto& late = h.back();
+  std::printf("step 1500: thrust %.1f N, residual %.3g; step 4000: thrust %.1f N, residual %.3g\n",
+              settled[4], settled[6], late[4], late[6]);
+  EXPECT_LT(late[6], 2.0 * settled[6]) << "the residual grew";
+  EXPECT_NEAR(late[4], settled[4], 0.02 * settled[4]) << "the thrust left its settled value";
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // The same two cases with flow.inflow.model PRESCRIBED_WAKE (cases/*_prescribed_wake.pbtxt): the
 // partial inflow of a prescribed Landgrebe wake (tip vortex of Gamma_max, inboard trailers) minus the own
