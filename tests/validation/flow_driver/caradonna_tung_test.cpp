@@ -303,13 +303,14 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
 }
 
 // The settled transonic hover must stay settled when marched on. It does not: the Table 25 case with BEM
-// inflow and the stop test off keeps 946 N and ||N|| 0.03 to step ~1800, then the residual grows (0.077
+// inflow and the stop test off keeps ~940 N and ||N|| 0.03 to step ~1800, then the residual grows (0.077
 // at step 2200, 0.16 at 2800, 0.77 at 3400, 1.2 at 4000) and the thrust wanders (1077 N at 3400, 1196 N
-// at 4000, 523 N at 4600). The growth sits on the tip-slit cut pair next to the fold (i = ni/2 +- 1, j = 0)
-// of the planes outboard of the tip, k 22-29, where the flow relative to the grid is supersonic; the
-// kutta_update option does not change it, and the subcritical Table 17 case marched to 7000 steps stays at
-// 238.7 N, ||N|| 0.011. The default stop test ends the validation runs at ~1430-1540 steps, before it
-// shows; the prescribed-wake run that needs a sixth wake update (from ~3400 steps) is caught by it.
+// at 4000, 523 N at 4600; this test: 937.2 N, 0.0274 at step 1500, 1187.7 N, 1.25 at 4000). The growth sits
+// on the tip-slit cut pair next to the fold (i = ni/2 +- 1, j = 0) of the planes outboard of the tip, k
+// 22-29, where the flow relative to the grid is supersonic; the kutta_update option does not change it, and
+// the subcritical Table 17 case marched to 7000 steps stays at 238.7 N, ||N|| 0.011. The default stop test
+// ends the validation runs at ~1430-1540 steps, before it shows; the prescribed-wake run that needs a sixth
+// wake update (from ~3400 steps) is caught by it.
 TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmStaysSettledWhenMarchedOn) {
   std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
   const std::string from = "numerics { far_field: CHARACTERISTIC }";
