@@ -368,9 +368,9 @@ double periodicity(const std::vector<BladeLoads>& now, const std::vector<BladeLo
 /// One revolution in forward flight, the blade loads of every step into loads (sized to the
 /// revolution); false when the solver failed or the march was interrupted.
 bool march_revolution(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome& o,
-                      const std::atomic<bool>& stop, int rev, std::vector<BladeLoads>& loads) {
+                      const std::atomic<bool>& stop, int rev, std::vector<BladeLoads>& loads,
+                      Progress& progress) {
   const int steps = static_cast<int>(loads.size());
-  Progress progress(steps * r.forward_revolutions);
   for (int n = 0; n < steps; ++n) {
     if (stop) {
       o.stop_reason = "interrupted";
@@ -401,8 +401,9 @@ void march_forward(const RotorSetup& r, MotionSchedule& motion, March& m, Outcom
                    const std::atomic<bool>& stop) {
   const int steps = static_cast<int>(std::lround(2 * std::numbers::pi / r.dpsi_rad));
   std::vector<BladeLoads> loads(steps), before;
+  Progress progress(steps * r.forward_revolutions);  // one for all revolutions: its ETA spans them
   for (int rev = 0; rev < r.forward_revolutions; ++rev) {
-    if (!march_revolution(r, motion, m, o, stop, rev, loads)) return;
+    if (!march_revolution(r, motion, m, o, stop, rev, loads, progress)) return;
     Outcome::Revolution rv;
     for (const BladeLoads& b : loads) rv.mean.thrust += b.thrust / steps, rv.mean.torque += b.torque / steps;
     if (!before.empty()) rv.periodicity = periodicity(loads, before, blade_thrust_floor(r));
