@@ -373,6 +373,7 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.periodicity_tolerance = n.forward_periodicity_tolerance();
   s.spin_up_time = n.spin_up_deg() * kDeg / s.omega_nd;
   s.cyclic_cos_rad = c.operating().cyclic_cos_deg() * kDeg;
+  s.cyclic_sin_rad = c.operating().cyclic_sin_deg() * kDeg;
   const auto stations = [&](const auto& list) {
     std::vector<flow::ElasticStation> out;
     const double cm = c.rotor().chord();
@@ -384,7 +385,6 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.elastic_steady = stations(c.flow().elastic_motion().steady());
   s.elastic_cos = stations(c.flow().elastic_motion().cos_psi());
   s.elastic_sin = stations(c.flow().elastic_motion().sin_psi());
-  s.cyclic_sin_rad = c.operating().cyclic_sin_deg() * kDeg;
   s.thrust_tolerance = n.hover_thrust_tolerance();
   s.residual_tolerance = n.residual_tolerance();
   s.geometry = geometry_of(c);
