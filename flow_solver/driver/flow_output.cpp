@@ -110,6 +110,15 @@ VtsGrid surface_grid(const flow::PotentialSolver& s, const flow::LoadOptions& lo
   return v;
 }
 
+// 12 significant digits; JSON has no NaN or infinity: null.
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
 std::string json_quote(const std::string& s) {
   std::string q = "\"";
   for (const char ch : s) {
@@ -140,11 +149,7 @@ std::string json_quote(const std::string& s) {
 }
 
 JsonObject& JsonObject::number(const std::string& key, double v) {
-  if (!std::isfinite(v)) return null(key);
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  items_.emplace_back(key, s.str());
+  items_.emplace_back(key, json_number(v));
   return *this;
 }
 JsonObject& JsonObject::integer(const std::string& key, long long v) {
@@ -171,15 +176,7 @@ JsonObject& JsonObject::texts(const std::string& key, const std::vector<std::str
 }
 JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double>& v) {
   std::string a = "[";
-  for (std::size_t m = 0; m < v.size(); ++m) {
-    std::ostringstream s;
-    s.precision(12);
-    if (std::isfinite(v[m]))
-      s << v[m];
-    else
-      s << "null";
-    a += (m ? ", " : "") + s.str();
-  }
+  for (std::size_t m = 0; m < v.size(); ++m) a += (m ? ", " : "") + json_number(v[m]);
   items_.emplace_back(key, a + "]");
   return *this;
 }

@@ -248,9 +248,10 @@ std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const 
   for (int k = 0; k < g.nk; ++k) {
     const double r = station_radius(g, k);
     const ElasticStation e = interpolate_elastic(m.elastic, r);
-    // the angles of scaled() per unit weight, in the order of detail::MovedRow
-    const double angle[5] = {m.pitch + e.phi, std::atan(e.v_slope), -std::atan(e.w_slope), -m.flap, m.lag};
-    const detail::MovedParams prm{r, m.hinge_r, Vec3{e.u, e.v, e.w}};
+    // the node motion per unit weight; its rotation angles in the order of detail::MovedRow
+    const NodeMotion unit = scaled(m, e, 1.0);
+    const double angle[5] = {unit.pitch, unit.slope_v, -unit.slope_w, -unit.flap, unit.lag};
+    const detail::MovedParams prm{r, m.hinge_r, vv(unit.trans)};
     std::vector<double> terms(10 * ni), zeros(ni, 0.0);
     for (int j = -1; j < g.nj; ++j) {
       const std::size_t n0 = g.idx(0, j, k);
