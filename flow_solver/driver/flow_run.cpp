@@ -78,6 +78,13 @@ StepState step_state(const RotorSetup& r, double t_next, double mu) {
   return s;
 }
 
+/// Rotor thrust at C_T = 1e-4, below which the thrust tests (the hover stop test, the forward-flight
+/// periodicity) measure on an absolute scale [N].
+double thrust_floor(const RotorSetup& r) {
+  const double omega_r = r.omega_rad_s * r.radius_m;
+  return 1e-4 * r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * omega_r * omega_r;
+}
+
 /// Per-step record of the rotor march (history.csv, inflow.csv), the whole-blade loads, the induced
 /// inflow and the thrust window of the hover stop test.
 class March {
@@ -100,8 +107,7 @@ class March {
       inflow_log_ << '\n';
     }
     window_ = std::max(1, static_cast<int>(std::lround(10.0 * kDeg / r.dpsi_rad)));
-    const double omega_r = r.omega_rad_s * r.radius_m;
-    thrust_floor_ = 1e-4 * r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * omega_r * omega_r;
+    thrust_floor_ = thrust_floor(r);
   }
 
   /// The induced inflow for the coming step: the model advanced with the loads of the last step, then
@@ -348,13 +354,6 @@ void march_hover(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome&
   }
 }
 
-/// Blade thrust below which the periodicity is measured on an absolute scale: a rotor at C_T = 1e-4
-/// (the hover stop test's floor), per blade.
-double blade_thrust_floor(const RotorSetup& r) {
-  const double omega_r = r.omega_rad_s * r.radius_m;
-  return 1e-4 * r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * omega_r * omega_r / r.blades;
-}
-
 /// max_n |T_n - T'_n| / max(max_n |T_n|, floor) between the blade thrusts of two revolutions.
 double periodicity(const std::vector<BladeLoads>& now, const std::vector<BladeLoads>& before, double floor) {
   double diff = 0.0, scale = floor;
@@ -406,7 +405,7 @@ void march_forward(const RotorSetup& r, MotionSchedule& motion, March& m, Outcom
     if (!march_revolution(r, motion, m, o, stop, rev, loads, progress)) return;
     Outcome::Revolution rv;
     for (const BladeLoads& b : loads) rv.mean.thrust += b.thrust / steps, rv.mean.torque += b.torque / steps;
-    if (!before.empty()) rv.periodicity = periodicity(loads, before, blade_thrust_floor(r));
+    if (!before.empty()) rv.periodicity = periodicity(loads, before, thrust_floor(r) / r.blades);
     o.revolutions.push_back(rv);
     o.blade = rv.mean;
     std::cerr << "rotor-flow: forward-flight revolution " << rev + 1 << ": blade thrust " << rv.mean.thrust
