@@ -386,6 +386,7 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.elastic_cos = stations(c.flow().elastic_motion().cos_psi());
   s.elastic_sin = stations(c.flow().elastic_motion().sin_psi());
   s.thrust_tolerance = n.hover_thrust_tolerance();
+  s.thrust_window_rad = n.hover_thrust_window_deg() * kDeg;
   s.residual_tolerance = n.residual_tolerance();
   s.geometry = geometry_of(c);
   s.operating = operating_of(c, s.omega_rad_s);

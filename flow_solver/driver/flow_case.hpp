@@ -89,6 +89,7 @@ struct RotorSetup {
   int forward_revolutions = 1;         ///< numerics.forward_revolutions
   double periodicity_tolerance = 0.0;  ///< numerics.forward_periodicity_tolerance (0: all revolutions)
   double thrust_tolerance = 1e-3, residual_tolerance = 1e-8;
+  double thrust_window_rad = 0.5235987755982988;  ///< azimuth window of the hover stop test (30 deg)
   double spin_up_time = 0.0;  ///< duration of the hover start-up ramp of the rotor speed (nd time)
   /// Cyclic pitch theta1c, theta1s [rad]: the grid (built at the collective) is re-pitched every step.
   double cyclic_cos_rad = 0.0, cyclic_sin_rad = 0.0;

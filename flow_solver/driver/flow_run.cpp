@@ -106,7 +106,7 @@ class March {
         inflow_log_ << ",lambda_i_r" << g.station_r[static_cast<std::size_t>(k)] * r.chord_m;
       inflow_log_ << '\n';
     }
-    window_ = std::max(1, static_cast<int>(std::lround(10.0 * kDeg / r.dpsi_rad)));
+    window_ = std::max(1, static_cast<int>(std::lround(r.thrust_window_rad / r.dpsi_rad)));
     thrust_floor_ = thrust_floor(r);
   }
 
@@ -180,9 +180,9 @@ class March {
     log_inflow(s, o, st);
     return o.status == flow::SolveStatus::Ok || o.status == flow::SolveStatus::NotConverged;
   }
-  /// (max - min of T over the last 10 deg of azimuth) / max(|T|, T_floor); infinite until 10 deg have
-  /// been marched. The spread over the whole window, not T(psi) - T(psi - 10 deg): the start-up thrust
-  /// oscillates, and two points of an oscillation can agree by chance.
+  /// (max - min of T over the last numerics.hover_thrust_window_deg) / max(|T|, T_floor); infinite until
+  /// the window has been marched. The spread over the whole window, not T(psi) - T(psi - window): the
+  /// start-up thrust oscillates, and two points of an oscillation can agree by chance.
   double thrust_change() const {
     const auto n = thrust_.size();
     if (n <= static_cast<std::size_t>(window_)) return INFINITY;

@@ -2,7 +2,7 @@
 // the benchmarks run the same code.
 //   hover: rotor speed (BEM inflow, cyclic) ramped up over numerics.spin_up_deg, AF time steps of
 //     numerics.azimuth_step_deg until the thrust settles, at the earliest a quarter revolution after
-//     the spin-up (its spread over the last 10 deg of azimuth below numerics.hover_thrust_tolerance
+//     the spin-up (its spread over the last numerics.hover_thrust_window_deg below hover_thrust_tolerance
 //     times the thrust, or times the thrust at C_T = 1e-4 when that is larger), the step residual falls
 //     below numerics.residual_tolerance, or numerics.hover_steps steps.
 //   forward flight (advance_ratio > 0): the hover start, then numerics.forward_revolutions revolutions

@@ -547,7 +547,8 @@ double PotentialSolver::phi_far(std::size_t n) const {
 // Value a far-field node b should take, with c its inward neighbour along the grid line at the
 // distance dn in the unit direction e (c to b), and its sensitivity to Phi_c.
 PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t b, std::size_t c, const Vec3& e,
-                                                            double dn, bool steady) const {
+                                                            double dn, bool steady,
+                                                            const Tangential& t) const {
   const Grid& g = g_;
   if (dims_ == 3 && b < g.idx(0, 0, 1) && c >= g.idx(0, -1, 1)) return {phi_[c], 1.0};  // root: dPhi/dr = 0
   const double fb = phi_far(b), fc = phi_far(c);
@@ -556,29 +557,77 @@ PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t b, std::
   const double a = std::sqrt(std::max(a2_[b], 1e-12));
   if (qn <= -a) return {fb, 0.0};
   const double pc = phi_[c] - fc;
+  const double cn = (qn + a) / dn;
   if (steady) {
-    // Steady limit of Phi_t + (q_n + a) Phi_n = 0 is Phi_n = 0 (of the disturbance beyond the vortex),
-    // which leaves the level of Phi free when every face is subsonic. The Newton path pins it by
-    // taking the Dirichlet value on inflow faces (q_n < 0).
+    // Steady limit of the condition below: (q_n + a) Phi_n + q_t . grad Phi = 0 (of the disturbance
+    // beyond the vortex), which leaves the level of Phi free when every face is subsonic. The Newton
+    // path pins it by taking the Dirichlet value on inflow faces (q_n < 0).
     if (opt_.steady_method == SteadyMethod::Newton && qn < 0) return {fb, 0.0};
-    return {fb + pc, 1.0};
+    return {fb + (cn * pc + t.upwind) / (cn + t.weight), cn / (cn + t.weight)};
   }
+  // Phi_t + q_t . grad Phi + (q_n + a) Phi_n = 0: implicit in time and in the normal difference,
+  // upwind and point-implicit along the boundary. Without the tangential convection, the boundaries
+  // outboard of the sonic cylinder (relative flow along them faster than sound) held the disturbance
+  // in place: the transonic hover drifted (Caradonna-Tung 2500 rpm: thrust +3 % over 2500 steps, the
+  // change per step growing at the far corner) and depended on where the radial boundary was (1.1R:
+  // 1032 N, 1.5R: ~945 N and drifting; with it 918 and 901.5 N, settled).
   const bool bdf2 = opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
   const double ct = 1.0 / dtau_eff_;
   const double ps = (bdf2 ? (4.0 * phi_n_[b] - phi_nm1_[b]) / 3.0 : phi_n_[b]) - fb;
-  const double cn = (qn + a) / dn;
-  return {fb + (ct * ps + cn * pc) / (ct + cn), cn / (ct + cn)};
+  const double den = ct + cn + t.weight;
+  return {fb + (ct * ps + cn * pc + t.upwind) / den, cn / den};
+}
+
+// q_t . grad Phi at boundary node b (inward neighbour c) as sum_t |U_t| (Phi_b - Phi_up,t): U_t are the
+// contravariant components of the relative velocity in the boundary's own grid directions, Phi_up,t the
+// upwind neighbour along t (disturbance beyond the vortex). Where those directions are degenerate (the
+// tip-slit fold) the term is left out. 2-D grids leave it out too: the Newton step's Jacobian pairs
+// each boundary node with its inward neighbour only (and the airfoil far field is subsonic).
+PotentialSolver::Tangential PotentialSolver::tangential_upwind(std::size_t b, std::size_t c) const {
+  const Grid& g = g_;
+  if (dims_ < 3) return {};
+  const std::size_t gap = b > c ? b - c : c - b;
+  int t[2], nt = 0;
+  for (int d = 0; d < dims_; ++d)
+    if (gap != stride_[d]) t[nt++] = d;
+  const Vec3 q = grad_[b] - node_vf_[b] - node_xdot_[b];
+  double U[2] = {0.0, 0.0};
+  const Vec3& a0 = metric_dx_[t[0]][b];
+  const double g00 = dot(a0, a0);
+  if (nt == 1) {
+    if (g00 > 0) U[0] = dot(a0, q) / g00;
+  } else {
+    const Vec3& a1 = metric_dx_[t[1]][b];
+    const double g01 = dot(a0, a1), g11 = dot(a1, a1), det = g00 * g11 - g01 * g01;
+    if (!(det > 1e-6 * g00 * g11)) return {};
+    const double r0 = dot(a0, q), r1 = dot(a1, q);
+    U[0] = (g11 * r0 - g01 * r1) / det;
+    U[1] = (g00 * r1 - g01 * r0) / det;
+  }
+  const int at[3] = {static_cast<int>(b % g.ni), static_cast<int>((b / g.ni) % (g.nj + 1)) - 1,
+                     static_cast<int>(b / stride_[2])};
+  const int last[3] = {g.ni - 1, g.nj - 1, g.nk - 1};
+  Tangential out;
+  for (int m = 0; m < nt; ++m) {
+    const int d = t[m], from = at[d] + (U[m] > 0 ? -1 : 1);
+    if (U[m] == 0 || from < 0 || from > last[d]) continue;  // no upwind neighbour along the boundary
+    const std::size_t up = U[m] > 0 ? b - stride_[d] : b + stride_[d];
+    out.weight += std::abs(U[m]);
+    out.upwind += std::abs(U[m]) * (phi_[up] - phi_far(up));
+  }
+  return out;
 }
 
 double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool steady) const {
   Vec3 e = g_.x[b] - g_.x[c];
   const double dn = norm(e);
   e *= 1.0 / dn;
-  return far_field_row(b, c, e, dn, steady).value;
+  return far_field_row(b, c, e, dn, steady, tangential_upwind(b, c)).value;
 }
 
 PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t p, bool steady) const {
-  return far_field_row(ff_pairs_[p].first, ff_pairs_[p].second, ff_dir_[p], ff_dist_[p], steady);
+  const auto [b, c] = ff_pairs_[p];
+  return far_field_row(b, c, ff_dir_[p], ff_dist_[p], steady, tangential_upwind(b, c));
 }
 
 // Directions and lengths of the far-field pairs, once per grid position.
@@ -615,20 +664,28 @@ std::vector<std::pair<std::size_t, std::size_t>> PotentialSolver::far_field_pair
 // far_field_pairs() lists the pairs of each k plane in one block, then the root and outer planes. A
 // plane's inward neighbours lie in that plane, and a few are boundary nodes set later in the block
 // (corners), so each block runs in order on one thread; the root/outer pairs read only interior nodes
-// but some plane pairs read their boundary nodes, so they follow all planes.
+// but some plane pairs read their boundary nodes, so they follow all planes. The tangential terms read
+// boundary neighbours in other blocks: they are taken from the values before the update, so the
+// result does not depend on the thread count.
 void PotentialSolver::apply_boundary_conditions(bool steady) {
   if (opt_.far_field == FarFieldType::Fixed) return;
   const std::size_t block = static_cast<std::size_t>(2 * g_.nj + g_.ni - 2);
-  const std::size_t planes = block * g_.nk;
+  const std::size_t planes = block * g_.nk, pairs = ff_pairs_.size();
+  ff_tangential_.resize(pairs);
+  const auto set = [&](std::size_t p) {
+    const auto [b, c] = ff_pairs_[p];
+    phi_[b] = far_field_row(b, c, ff_dir_[p], ff_dist_[p], steady, ff_tangential_[p]).value;
+  };
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
-    for (int k = 0; k < g_.nk; ++k)
-      for (std::size_t p = k * block; p < (k + 1) * block; ++p)
-        phi_[ff_pairs_[p].first] = far_field_row(p, steady).value;
+    for (std::size_t p = 0; p < pairs; ++p)
+      ff_tangential_[p] = tangential_upwind(ff_pairs_[p].first, ff_pairs_[p].second);
 #pragma omp for schedule(static)
-    for (std::size_t p = planes; p < ff_pairs_.size(); ++p)
-      phi_[ff_pairs_[p].first] = far_field_row(p, steady).value;
+    for (int k = 0; k < g_.nk; ++k)
+      for (std::size_t p = k * block; p < (k + 1) * block; ++p) set(p);
+#pragma omp for schedule(static)
+    for (std::size_t p = planes; p < pairs; ++p) set(p);
   }
 }
 

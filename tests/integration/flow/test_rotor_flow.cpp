@@ -308,6 +308,41 @@ TEST(RotorFlow, ForwardFlightMarchesUntilTheBladeThrustRepeats) {
   EXPECT_NEAR(2 * mean / qa, ct[2].number_value(), 1e-9 * ct[2].number_value());
 }
 
+// The characteristic far field convects the disturbance along the boundary with the relative flow
+// (Phi_t + q_t . grad Phi + (q_n + a) Phi_n = 0). Without that term, the boundaries beyond the sonic
+// cylinder held the disturbance in place: this hover crept (+0.35 N per 200 steps at step 2000, 1375.7 N)
+// and its thrust depended on the outer radial boundary (1474 / 1376 / 1355 N with it at 1.17 / 1.5 /
+// 1.83 R). With it: 1335.7 / 1306.8 / 1300.2 N, the last 500 steps within 0.05 %.
+TEST(RotorFlow, OuterRadialBoundaryBeyondTheSonicCylinderLeavesTheTransonicHoverThrust) {
+  const auto dir = temp_dir("rotor-flow-outer");
+  const std::string text = read_text(kSource + "/tests/integration/flow/tiny_transonic_hover.pbtxt");
+  const auto thrust = [&](const std::string& extension) {
+    std::string t = text;
+    t.replace(t.find("tip_extension_chords: 3"), 23, "tip_extension_chords: " + extension);
+    const fs::path cfg = dir / ("case" + extension + ".pbtxt"), out = dir / ("run" + extension);
+    std::ofstream(cfg) << t;
+    auto p = run_flow({cfg.string(), "--out", out.string(), "--threads", "1"}, dir / ("log" + extension), 120);
+    EXPECT_EQ(p.exit_code(), 0) << p.stderr_text();
+    const auto h = read_csv(out / "history.csv");
+    EXPECT_EQ(h.size(), 2000u);
+    if (h.size() < 500) return std::pair{0.0, 1.0};
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t n = h.size() - 500; n < h.size(); ++n) {
+      lo = std::min(lo, h[n][4]);
+      hi = std::max(hi, h[n][4]);
+    }
+    return std::pair{h.back()[4], (hi - lo) / h.back()[4]};
+  };
+  const auto [t15, drift15] = thrust("3");  // outer boundary at 1.5 R
+  const auto [t18, drift18] = thrust("5");  // 1.83 R
+  std::printf("blade thrust %.1f N (outer boundary 1.5 R, last 500 steps within %.2g), %.1f N (1.83 R, %.2g)\n",
+              t15, drift15, t18, drift18);
+  EXPECT_LT(drift15, 1e-3) << "settled";
+  EXPECT_LT(drift18, 1e-3) << "settled";
+  // a first-order radiation condition reflects a little; 1 % is what moving it from 1.5 R to 1.83 R may cost
+  EXPECT_NEAR(t18 / t15, 1.0, 0.01);
+}
+
 // numerics.kutta_update ONCE_PER_STEP at twice the step: the tiny lifting forward case at 0.6 deg steps
 // with 4 sub-iterations keeps a 35/rev circulation oscillation when the Kutta circulation is updated
 // after every sweep (periodicity 0.087, torque 4.03 N m), and is periodic with it held within the step;

@@ -255,7 +255,13 @@ class PotentialSolver {
     double value;   ///< what the boundary node should take
     double weight;  ///< its sensitivity to the inward neighbour
   };
-  FarFieldRow far_field_row(std::size_t b, std::size_t c, const Vec3& e, double dn, bool steady) const;
+  struct Tangential {
+    double weight = 0.0;  ///< sum of |U_t| over the boundary's directions with an upwind neighbour
+    double upwind = 0.0;  ///< sum of |U_t| times that neighbour's disturbance
+  };
+  FarFieldRow far_field_row(std::size_t b, std::size_t c, const Vec3& e, double dn, bool steady,
+                            const Tangential& t) const;
+  Tangential tangential_upwind(std::size_t b, std::size_t c) const;
   FarFieldRow far_field_row(std::size_t pair, bool steady) const;  ///< ff_pairs_[pair], cached geometry
   double far_field_value(std::size_t b, std::size_t c, bool steady) const;
   void compute_far_field_geometry();
@@ -286,13 +292,14 @@ class PotentialSolver {
   // node metrics
   NodeVec3Array s0_, s1_, s2_;
   NodeArray vol_geo_;
-  NodeVec3Array metric_dx_[3];         // compute_metrics: node differences of x
-  NodeVec3Array centres_;              // 3-D: cell centres at each cell's lowest corner
-  NodeArray vol_, vol_n_, vol_nm1_;    // GCL volumes at n+1, n, n-1
-  NodeArray div_frame_;                // discrete divergence of the frame-velocity flux per node
-  NodeArray div_grid_;                 // discrete divergence of the grid-velocity flux per node
-  NodeVec3Array node_vf_, node_xdot_;  // frame velocity V_f(x) and grid velocity per node
-  NodeArray frame_flux_[3];            // compute_frame_terms: frame-velocity flux per face
+  NodeVec3Array metric_dx_[3];             // compute_metrics: node differences of x
+  NodeVec3Array centres_;                  // 3-D: cell centres at each cell's lowest corner
+  NodeArray vol_, vol_n_, vol_nm1_;        // GCL volumes at n+1, n, n-1
+  NodeArray div_frame_;                    // discrete divergence of the frame-velocity flux per node
+  NodeArray div_grid_;                     // discrete divergence of the grid-velocity flux per node
+  std::vector<Tangential> ff_tangential_;  // apply_boundary_conditions: per far-field pair
+  NodeVec3Array node_vf_, node_xdot_;      // frame velocity V_f(x) and grid velocity per node
+  NodeArray frame_flux_[3];                // compute_frame_terms: frame-velocity flux per face
   Faces f_[3];
   // state
   NodeArray phi_, phi_n_, phi_nm1_, mass_n_, mass_nm1_;

@@ -63,8 +63,9 @@ const char* to_string(SolveStatus s);
 /// Far-field boundary condition on the outer C boundary and the outer radial plane.
 enum class FarFieldType : std::uint8_t {
   Dirichlet,       ///< Phi = Phi_ff (0 in 3-D; compressible vortex of the wake-end circulation in 2-D)
-  Characteristic,  ///< first-order non-reflecting: Phi_t + (q_n + a) Phi_n = 0; Dirichlet on supersonic
-                   ///< inflow
+  Characteristic,  ///< first-order non-reflecting: Phi_t + q_t . grad Phi + (q_n + a) Phi_n = 0 (q the
+                   ///< relative velocity; the tangential convection upwind, 3-D grids only); Dirichlet
+                   ///< on supersonic inflow
   Fixed,           ///< boundary values are held at whatever the caller set (verification grids)
 };
 
