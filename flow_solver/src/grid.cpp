@@ -398,6 +398,19 @@ Grid make_blade_grid(const SectionShape& shape, const BladeGridSpec& sp, double 
   return g;
 }
 
+Vec3 coned(const Vec3& v, double precone) {
+  const double c = std::cos(precone), s = std::sin(precone);
+  return {c * v.x - s * v.z, v.y, s * v.x + c * v.z};
+}
+
+void cone_blade_grid(Grid& g, double precone) {
+  if (g.two_d) throw std::invalid_argument("cone_blade_grid: a 2-D grid has no span to cone");
+  if (!std::isfinite(precone)) throw std::invalid_argument("cone_blade_grid: the precone is not finite");
+  for (auto* nodes : {&g.x, &g.x_ref, &g.xdot})
+    for (Vec3& p : *nodes) p = coned(p, precone);
+  g.precone += precone;
+}
+
 Grid make_sector_grid(int ni, int nj, double r0, double r1, double t0, double t1, double wiggle) {
   Grid g;
   g.ni = ni;

@@ -238,10 +238,20 @@ std::vector<double> shearing_weights(const Grid& g) {
 
 std::vector<double> rigid_weights(const Grid& g) { return std::vector<double>(g.size(), 1.0); }
 
-std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const std::vector<double>& weight) {
-  check_weights(g, weight);
-  check_finite(m);
-  interpolate_elastic(m.elastic, 0.0);  // validates the stations here: nothing throws in the loop
+namespace {
+
+// The reference nodes in the blade frame: x_ref itself, or for a coned grid x_ref turned back by the
+// precone (the kinematics of the header hold in the blade frame, with the pitch axis along its x).
+std::vector<Vec3> blade_frame_reference(const Grid& g) {
+  std::vector<Vec3> ref = g.x_ref;
+  if (g.precone != 0.0)
+    for (Vec3& p : ref) p = coned(p, -g.precone);
+  return ref;
+}
+
+// Node positions moved from the blade-frame reference ref (blade-frame axes).
+std::vector<Vec3> moved_nodes(const Grid& g, const std::vector<Vec3>& ref, const BladeMotion& m,
+                              const std::vector<double>& weight) {
   std::vector<Vec3> x(g.size());
   const auto ni = static_cast<std::size_t>(g.ni);
 #pragma omp parallel for schedule(static)
@@ -255,7 +265,7 @@ std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const 
     std::vector<double> terms(10 * ni), zeros(ni, 0.0);
     for (int j = -1; j < g.nj; ++j) {
       const std::size_t n0 = g.idx(0, j, k);
-      detail::MovedRow row{&g.x_ref[n0], &weight[n0], {}, {}, &x[n0]};
+      detail::MovedRow row{&ref[n0], &weight[n0], {}, {}, &x[n0]};
       for (int a = 0; a < 5; ++a) {
         if (angle[a] == 0.0) {  // most angles are zero (pitch alone): no sines
           row.s[a] = row.cm1[a] = zeros.data();
@@ -272,6 +282,20 @@ std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const 
   return x;
 }
 
+}  // namespace
+
+std::vector<Vec3> deformed_positions(const Grid& g, const BladeMotion& m, const std::vector<double>& weight) {
+  check_weights(g, weight);
+  check_finite(m);
+  interpolate_elastic(m.elastic, 0.0);  // validates the stations here: nothing throws in the loop
+  if (g.precone == 0.0) return moved_nodes(g, g.x_ref, m, weight);
+  // the displacement turned out of the blade frame and added to x_ref: zero motion stays bitwise
+  const std::vector<Vec3> ref = blade_frame_reference(g);
+  std::vector<Vec3> x = moved_nodes(g, ref, m, weight);
+  for (std::size_t n = 0; n < x.size(); ++n) x[n] = g.x_ref[n] + coned(x[n] - ref[n], g.precone);
+  return x;
+}
+
 std::vector<Vec3> deformed_velocities(const Grid& g, const BladeMotion& m, const BladeMotion& m_dot,
                                       const std::vector<double>& weight) {
   check_weights(g, weight);
@@ -283,6 +307,7 @@ std::vector<Vec3> deformed_velocities(const Grid& g, const BladeMotion& m, const
     rate[s].r = m.elastic[s].r;         // rates live at the motion's stations
   interpolate_elastic(m.elastic, 0.0);  // validates the stations here: nothing throws in the loop
   interpolate_elastic(rate, 0.0);
+  const std::vector<Vec3> ref = blade_frame_reference(g);
   std::vector<Vec3> xd(g.size());
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k) {
@@ -293,7 +318,8 @@ std::vector<Vec3> deformed_velocities(const Grid& g, const BladeMotion& m, const
       for (int i = 0; i < g.ni; ++i) {
         const std::size_t n = g.idx(i, j, k);
         const double f = weight[n];
-        xd[n] = vv(moved_rate(ev(g.x_ref[n]), r, m.hinge_r, scaled(m, e, f), scaled_rate(m_dot, e, ed, f)));
+        xd[n] = coned(vv(moved_rate(ev(ref[n]), r, m.hinge_r, scaled(m, e, f), scaled_rate(m_dot, e, ed, f))),
+                      g.precone);
       }
   }
   return xd;

@@ -10,6 +10,9 @@ struct SectionFrame {
   double chord_len;
 };
 
+// The station's point on the undeformed pitch axis, where the onset flow and reference speed are taken.
+Vec3 pitch_axis_point(const Grid& g, int k) { return g.two_d ? Vec3{} : g.station_r[k] * g.span_axis(); }
+
 SectionFrame section_frame(const Grid& g, int k) {
   SectionFrame f;
   f.te = g.x[g.idx(g.i_te_upper(), 0, k)];
@@ -24,19 +27,16 @@ SectionFrame section_frame(const Grid& g, int k) {
   }
   f.chord_len = best;
   f.chord_dir = (1.0 / best) * (f.te - f.le);
-  f.normal_dir =
-      Vec3{0.0, -f.chord_dir.z, f.chord_dir.y};  // chord (-1,0) in (y,z) -> normal (0,1)... see below
-  // c = (cy, cz); rotate by +90 deg toward +z for an aft-pointing chord: n = (cz, -cy)
-  f.normal_dir = Vec3{0.0, f.chord_dir.z, -f.chord_dir.y};
+  // the aft-pointing chord turned by +90 deg about the span axis, toward +z (toward (cz, -cy) in the
+  // y-z plane of an unconed section)
+  f.normal_dir = cross(f.chord_dir, g.span_axis());
   return f;
 }
 
 }  // namespace
 
 double reference_mach(const PotentialSolver& s, const LoadOptions& o, int k) {
-  const Grid& g = s.grid();
-  const Vec3 axis{g.two_d ? 0.0 : g.station_r[k], 0.0, 0.0};
-  const double local = norm(s.frame().at(axis));
+  const double local = norm(s.frame().at(pitch_axis_point(s.grid(), k)));
   switch (o.reference) {
     case CpReference::LocalSection:
       return local;
@@ -79,36 +79,38 @@ std::vector<SectionLoads> section_loads(const PotentialSolver& s, const LoadOpti
     if (!g.is_blade_station(k) || g.jmin[g.sidx(g.i_te_upper() + 1, k)] != JminType::Wall) continue;
     const SectionFrame f = section_frame(g, k);
     const Vec3 axis = f.le + (o.moment_axis_x_over_c * f.chord_len) * f.chord_dir;
-    double Fy = 0, Fz = 0, Mx = 0;
+    const Vec3 span = g.span_axis();
+    Vec3 F{};
+    double M = 0;
     for (int i = g.i_te_upper(); i < g.i_te_lower(); ++i) {
       const std::size_t a = g.idx(i, 0, k), b = g.idx(i + 1, 0, k);
       const double pa = (std::pow(s.density()[a], kGamma) - 1.0) / kGamma;
       const double pb = (std::pow(s.density()[b], kGamma) - 1.0) / kGamma;
-      const Vec3 t = g.x[b] - g.x[a];
-      // outward normal times length for the traversal upper TE -> LE -> lower TE: (-dz, dy)
-      const double ny = -t.z, nz = t.y;
-      const double pm = 0.5 * (pa + pb);
-      const double fy = -pm * ny, fz = -pm * nz;
-      Fy += fy;
-      Fz += fz;
-      const Vec3 mid = 0.5 * (g.x[a] + g.x[b]) - axis;
-      Mx += mid.y * fz - mid.z * fy;
+      // outward normal times length for the traversal upper TE -> LE -> lower TE, in the section plane
+      // ((-dz, dy) in the y-z plane of an unconed section)
+      const Vec3 n = cross(span, g.x[b] - g.x[a]);
+      const Vec3 df = (-0.5 * (pa + pb)) * n;
+      F += df;
+      M += dot(cross(0.5 * (g.x[a] + g.x[b]) - axis, df), span);
     }
     SectionLoads L;
     L.station = k;
     L.r = g.station_r[k] * o.chord;
     L.m_ref = reference_mach(s, o, k);
     const double q = 0.5 * L.m_ref * L.m_ref * f.chord_len;
-    L.cn = (Fy * f.normal_dir.y + Fz * f.normal_dir.z) / q;
-    L.cc = (Fy * f.chord_dir.y + Fz * f.chord_dir.z) / q;
-    const Vec3 onset = -s.frame().at(Vec3{g.two_d ? 0.0 : g.station_r[k], 0.0, 0.0});
-    const double on = std::hypot(onset.y, onset.z);
-    const double dy = on > 0 ? onset.y / on : f.chord_dir.y, dz = on > 0 ? onset.z / on : f.chord_dir.z;
+    L.cn = dot(F, f.normal_dir) / q;
+    L.cc = dot(F, f.chord_dir) / q;
+    // lift and drag in the section plane: its axes y and up = span x y (z when unconed)
+    const Vec3 up = cross(span, Vec3{0.0, 1.0, 0.0});
+    const Vec3 onset = -s.frame().at(pitch_axis_point(g, k));
+    const double oy = onset.y, oz = dot(onset, up), on = std::hypot(oy, oz);
+    const double dy = on > 0 ? oy / on : f.chord_dir.y, dz = on > 0 ? oz / on : dot(f.chord_dir, up);
+    const double Fy = F.y, Fz = dot(F, up);
     L.cd = (Fy * dy + Fz * dz) / q;
     L.cl = (Fy * dz - Fz * dy) / q;
-    L.cm = Mx / (q * f.chord_len);
-    L.force = Vec3{0.0, Fy * fscale, Fz * fscale};
-    L.moment = Mx * fscale * o.chord;
+    L.cm = M / (q * f.chord_len);
+    L.force = fscale * F;
+    L.moment = M * fscale * o.chord;
     out.push_back(L);
   }
   return out;

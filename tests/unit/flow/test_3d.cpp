@@ -271,6 +271,48 @@ TEST(Flow3D, RigidBladeMovingWithItsGridGivesTheLoadsOfTheBladeAtRest) {
   EXPECT_LT(dmax, 1e-10 * cnmax);
 }
 
+// section_loads on a coned grid: a lifting wing flying along its chord (hub velocity along y, no
+// rotation) is the same problem whether or not its grid is coned about y, which leaves that velocity
+// alone. The section coefficients must agree to round-off and the force vectors differ by the cone
+// rotation, which checks the loads' section plane, normal, moment axis and onset flow on a tilted span.
+TEST(Flow3D, ConedWingFlyingAlongItsChordHasTheLoadsOfTheUnconedWing) {
+  const Grid g = small_blade_grid(4.0);
+  Grid gc = g;
+  const double beta = 10.0 * kPi / 180.0;
+  cone_blade_grid(gc, beta);
+  FrameMotion f;
+  f.hub_velocity = Vec3{0, 0.4, 0};
+  SolverOptions op = hover_options();
+  op.far_field = FarFieldType::Fixed;
+  PotentialSolver a(g, f, op), b(gc, f, op);
+  for (int n = 0; n < 6; ++n) {
+    ASSERT_NE(a.step(), SolveStatus::Diverged);
+    ASSERT_NE(b.step(), SolveStatus::Diverged);
+  }
+  const LoadOptions lo;  // LocalSection: the speed at the pitch axis, 0.4 for both
+  const auto la = section_loads(a, lo), lb = section_loads(b, lo);
+  ASSERT_EQ(la.size(), lb.size());
+  double dc = 0, df = 0, cnmax = 0, fmax = 0;
+  for (std::size_t k = 0; k < la.size(); ++k) {
+    EXPECT_EQ(la[k].r, lb[k].r);
+    EXPECT_NEAR(lb[k].m_ref, 0.4, 1e-15);
+    dc = std::max({dc, std::abs(la[k].cn - lb[k].cn), std::abs(la[k].cc - lb[k].cc),
+                   std::abs(la[k].cl - lb[k].cl), std::abs(la[k].cd - lb[k].cd),
+                   std::abs(la[k].cm - lb[k].cm)});
+    df = std::max({df, norm(lb[k].force - coned(la[k].force, beta)), std::abs(lb[k].moment - la[k].moment)});
+    cnmax = std::max(cnmax, std::abs(la[k].cn));
+    fmax = std::max(fmax, norm(la[k].force));
+  }
+  std::printf("coned 10 deg wing vs flat: max coefficient difference %.1e (max cn %.3f), force %.1e\n", dc,
+              cnmax, df);
+  EXPECT_GT(cnmax, 0.05);
+  EXPECT_LT(dc, 1e-9 * cnmax);
+  EXPECT_LT(df, 1e-9 * fmax);
+  // the force lies in the tilted section plane: the lift tilts inward (-x) with the span
+  const Vec3 mid = lb[lb.size() / 2].force;
+  EXPECT_NEAR(mid.x, -std::tan(beta) * mid.z, 1e-9 * fmax);
+}
+
 TEST(Flow3D, BladeGridStepsDoNotDependOnThreadCount) {
 #ifdef _OPENMP
   const Grid g = hover_grid();

@@ -208,6 +208,53 @@ TEST(FlowGridMotion, QuadraticFlapMovesEachSectionByWAndKeepsItNormalToTheAxis) 
   EXPECT_LT(xerr, 1e-12);
 }
 
+// A coned grid (cone_blade_grid) moves in its blade frame: pitch about the coned pitch axis, flap about
+// the hinge on it, u along it and w normal to it. Its nodes and velocities are therefore those of the
+// flat grid under the same motion, turned by the precone, to round-off; zero motion leaves it bitwise.
+TEST(FlowGridMotion, ConedGridMovesInItsConedBladeFrame) {
+  const Grid flat = small_blade_grid();
+  Grid coned_grid = flat;
+  const double beta = 6.0 * kDeg;
+  cone_blade_grid(coned_grid, beta);
+  EXPECT_NEAR(norm(coned_grid.x_ref[coned_grid.idx(0, 0, 0)] - coned(flat.x_ref[flat.idx(0, 0, 0)], beta)),
+              0.0, 1e-15);
+  const std::vector<double> w = shearing_weights(flat);
+  BladeMotion zero;
+  zero.elastic = quadratic_flap(0.0, 1.2, 6.0, 4);
+  const std::vector<Vec3> x0 = deformed_positions(coned_grid, zero, w);
+  for (std::size_t n = 0; n < x0.size(); ++n)
+    ASSERT_TRUE(x0[n].x == coned_grid.x_ref[n].x && x0[n].y == coned_grid.x_ref[n].y &&
+                x0[n].z == coned_grid.x_ref[n].z)
+        << n;
+  BladeMotion m, rate;
+  m.pitch = 5.0 * kDeg, m.flap = 3.0 * kDeg, m.lag = 1.0 * kDeg, m.hinge_r = 0.4;
+  m.elastic = quadratic_flap(0.3 / 36.0, 1.2, 6.0, 5);
+  rate.pitch = 0.01, rate.flap = -0.02, rate.lag = 0.005;
+  rate.elastic = quadratic_flap(-0.1 / 36.0, 1.2, 6.0, 5);
+  for (std::size_t n = 0; n < m.elastic.size(); ++n) {
+    m.elastic[n].u = 0.01 * n, m.elastic[n].v = 0.02 * n, m.elastic[n].v_slope = 0.01,
+    m.elastic[n].phi = 0.03;
+    rate.elastic[n].phi = 0.002 * n, rate.elastic[n].v = 0.001;
+  }
+  const std::vector<Vec3> xf = deformed_positions(flat, m, w), xc = deformed_positions(coned_grid, m, w);
+  const std::vector<Vec3> vf = deformed_velocities(flat, m, rate, w),
+                          vc = deformed_velocities(coned_grid, m, rate, w);
+  double dx = 0, dv = 0, moved = 0;
+  for (std::size_t n = 0; n < flat.size(); ++n) {
+    dx = std::max(dx, norm(xc[n] - coned(xf[n], beta)));
+    dv = std::max(dv, norm(vc[n] - coned(vf[n], beta)));
+    moved = std::max(moved, norm(xf[n] - flat.x_ref[n]));
+  }
+  std::printf("coned 6 deg grid: max node error %.1e, velocity error %.1e (largest displacement %.2f)\n", dx,
+              dv, moved);
+  EXPECT_GT(moved, 0.3);
+  EXPECT_LT(dx, 1e-12);
+  EXPECT_LT(dv, 1e-12);
+  EXPECT_THROW(cone_blade_grid(coned_grid, std::nan("")), std::invalid_argument);
+  Grid two_d = make_airfoil_grid(naca4("0012"), airfoil_spec(49, 13));
+  EXPECT_THROW(cone_blade_grid(two_d, beta), std::invalid_argument);
+}
+
 TEST(FlowGridMotion, MinimumJacobianStaysPositiveForLargeMotions) {
   const Grid g = small_blade_grid();
   const Grid a2 = make_airfoil_grid(naca4("0012"), airfoil_spec(129, 33));

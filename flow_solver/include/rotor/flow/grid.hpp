@@ -56,8 +56,15 @@ struct Grid {
   std::vector<double> decay;      ///< shearing decay f in [0,1] per node (1 on the surface)
   std::vector<JminType> jmin;     ///< per (i,k): type of the j = 0 node
   std::vector<int> partner;       ///< per i: cut partner index (ni-1-i) or -1
-  std::vector<double> station_r;  ///< per k: radial coordinate of the station (nd), 0 in 2-D
+  std::vector<double> station_r;  ///< per k: span of the station along span_axis() (nd), 0 in 2-D
   double pitch_axis = 0.25;       ///< x/c of the pitch axis (y = 0 in the hub frame)
+  /// Precone beta_p [rad] (cone_blade_grid): the undeformed pitch axis runs from the hub centre along
+  /// span_axis(), tip up for beta_p > 0; 0 for the generators' grids (pitch axis along +x).
+  double precone = 0.0;
+
+  /// Unit vector of the undeformed pitch axis: (cos beta_p, 0, sin beta_p). Station k's section lies in
+  /// the plane through station_r[k] span_axis() normal to it, so its hub-plane radius is r cos beta_p.
+  Vec3 span_axis() const { return {std::cos(precone), 0.0, std::sin(precone)}; }
 
   std::size_t idx(int i, int j, int k) const {
     return (static_cast<std::size_t>(k) * (nj + 1) + static_cast<std::size_t>(j + 1)) * ni + i;
@@ -109,6 +116,16 @@ struct BladeGridSpec {
 /// slit planes use the full-thickness section's normals for their j lines, so they match the blade
 /// planes away from the surface and the cells ahead of the slit leading edge are not folded.
 Grid make_blade_grid(const SectionShape& shape, const BladeGridSpec& spec, double pitch_axis = 0.25);
+
+/// v turned about the hub's chordwise axis (+y through the hub centre) by the precone angle, tip up:
+/// (x cos b - z sin b, y, x sin b + z cos b), so the point s along +x goes to s (cos b, 0, sin b).
+Vec3 coned(const Vec3& v, double precone);
+
+/// Cones a blade grid: every node (x, x_ref, xdot) turned rigidly by coned(), Grid::precone set (angles
+/// add). The whole grid turns, so the root plane (dPhi/dr = 0) and the outer radial plane stay grid
+/// planes, and the solver's frame velocity Omega z x r is that of the coned blade (the tip moves at
+/// Omega R cos beta_p). @throws std::invalid_argument for a 2-D grid or a non-finite angle.
+void cone_blade_grid(Grid& g, double precone);
 
 /// Curvilinear verification grid: annulus sector r in [r0, r1], theta in [t0, t1] in the y-z plane
 /// (i along theta, j along r) with a smooth interior perturbation of amplitude `wiggle` (fraction of

@@ -6,7 +6,12 @@
 // Blade frame of the grid (DESIGN.md section 3, as make_blade_grid builds it): x radial along the
 // undeformed pitch axis, y toward the leading edge, z up. The section of station k lies in the plane
 // x = station_r[k] with its pitch axis at y = z = 0. The elastic axis is taken to coincide with the
-// pitch axis (no chordwise offset).
+// pitch axis (no chordwise offset). A coned grid (cone_blade_grid, Grid::precone) moves in its blade
+// frame: x along the coned pitch axis (Grid::span_axis), z normal to it, y unchanged. The motion below
+// (pitch about the coned axis, u along it, w normal to it, the hinge on it) is worked out there and
+// the node positions and velocities are returned in the grid's (hub) axes; the motion's displacements
+// and slopes are therefore those of the coned blade frame (a structural solution in hub axes needs
+// turning into it first).
 //
 // Kinematics of the blade (weight 1), for a reference node p of station r, q = p - (r, 0, 0):
 //   X = H + R_h [ (r + u - e, v, w) + R_s R_x(theta + phi) q ],   H = (e, 0, 0)
@@ -36,10 +41,10 @@ namespace rotor::flow {
 
 /// Elastic deformation at one spanwise station (values or, in a rate, their time derivatives).
 struct ElasticStation {
-  double r = 0.0;        ///< station radius [chords] (blade frame x of the undeformed pitch axis)
-  double u = 0.0;        ///< axial extension, +x [chords]
+  double r = 0.0;        ///< station span [chords] (blade frame x of the undeformed pitch axis)
+  double u = 0.0;        ///< axial extension, blade frame +x [chords]
   double v = 0.0;        ///< lag (lead) deflection, +y [chords]
-  double w = 0.0;        ///< flap deflection, +z [chords]
+  double w = 0.0;        ///< flap deflection, blade frame +z [chords]
   double phi = 0.0;      ///< elastic twist, nose up [rad]
   double v_slope = 0.0;  ///< dv/dr [-]
   double w_slope = 0.0;  ///< dw/dr [-]

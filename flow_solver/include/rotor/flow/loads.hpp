@@ -2,11 +2,14 @@
 // Surface pressure and sectional loads from a PotentialSolver state.
 //
 // Cp = (p - p_inf) / (1/2 rho_inf V_ref^2) = 2 / (gamma M_ref^2) (rho^gamma - 1).
-// Section axes (per station, in the hub y-z plane): chord direction c_hat from LE to TE, normal
-// n_hat = c_hat rotated toward +z (up for an unpitched section). cn along n_hat, cc along c_hat (aft
-// positive, like drag). Lift/drag are normal/along the local onset flow -V_f at the station's pitch
-// axis: drag along the onset flow, lift perpendicular, positive up. cm about the axis at
-// moment_axis_x_over_c on the chord, nose-up positive (right-handed about +x).
+// Section axes (per station, in the section plane normal to the span axis Grid::span_axis(): the hub
+// y-z plane, or for a coned grid that plane tilted by the precone): chord direction c_hat from LE to
+// TE, normal n_hat = c_hat rotated toward up (+z for an unconed, unpitched section). cn along n_hat, cc
+// along c_hat (aft positive, like drag). Lift/drag are normal/along the local onset flow -V_f at the
+// station's point on the pitch axis, projected on the section plane: drag along it, lift perpendicular,
+// positive up. cm about the axis at moment_axis_x_over_c on the chord, nose-up positive (right-handed
+// about the span axis). The force vector is in hub axes (thrust along +z, the shaft), per unit span
+// along the span axis; the station's r is that span (its hub-plane radius is r cos(precone)).
 #include <vector>
 
 #include "rotor/flow/potential_solver.hpp"
@@ -26,7 +29,7 @@ struct LoadOptions {
 
 struct SurfacePoint {
   int station = 0;
-  double r = 0.0;         ///< radius [m] (0 in 2-D)
+  double r = 0.0;         ///< span of the station [m] (the radius when unconed; 0 in 2-D)
   double x_over_c = 0.0;  ///< chordwise position from the LE
   int surface = +1;       ///< +1 upper, -1 lower
   double cp = 0.0;
@@ -36,11 +39,11 @@ struct SurfacePoint {
 
 struct SectionLoads {
   int station = 0;
-  double r = 0.0;      ///< radius [m]
+  double r = 0.0;      ///< span of the station [m] (the radius when unconed)
   double m_ref = 0.0;  ///< reference Mach number used for the coefficients
   double cn = 0, cc = 0, cl = 0, cd = 0, cm = 0;
   Vec3 force{};       ///< pressure force per unit span in hub axes [N/m]
-  double moment = 0;  ///< moment about the moment axis per unit span, about +x [N m/m]
+  double moment = 0;  ///< moment about the moment axis per unit span, about the span axis [N m/m]
 };
 
 std::vector<SurfacePoint> surface_distribution(const PotentialSolver& s, const LoadOptions& o);
