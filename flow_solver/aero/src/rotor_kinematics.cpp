@@ -28,9 +28,10 @@ SectionVelocity section_velocity(const RotorGeometry& g, const OperatingState& o
                                  const SectionMotion& m, double inflow_velocity) {
   const double tip_speed = op.omega * g.radius;
   // Air velocity relative to the section in the hub rotating frame: free stream minus the section
-  // velocity (rotation Omega r along +y, elastic rates).
+  // velocity (rotation at the hub-plane radius r cos beta_p along +y, elastic rates).
   const double vx = op.mu_x() * tip_speed * std::cos(psi);
-  const double vy = -(op.omega * r + op.mu_x() * tip_speed * std::sin(psi) + m.lag_rate);
+  const double vy =
+      -(op.omega * r * std::cos(g.precone) + op.mu_x() * tip_speed * std::sin(psi) + m.lag_rate);
   const double vz = -(op.mu_z() * tip_speed + inflow_velocity + m.flap_rate);
 
   const double beta = g.precone + m.flap_slope;
@@ -48,6 +49,7 @@ SectionVelocity section_velocity(const RotorGeometry& g, const OperatingState& o
   s.pitch = blade_pitch(g, op, r / g.radius, psi) + m.elastic_twist;
   s.flap_angle = beta;
   s.lag_angle = zeta;
+  s.pitch_rate = m.twist_rate + op.omega * sb;  // Omega z . x'
   return s;
 }
 

@@ -22,6 +22,15 @@ double centre_of_pressure(const AirfoilModel& m, double abs_alpha) {
   return 0.25 + 0.25 * (abs_alpha - m.stall_angle) / (0.5 * kRotorAeroPi - m.stall_angle);
 }
 
+// The onset flow at the three-quarter chord of the edge facing the flow, whose angle gives the
+// quasi-steady (thin-airfoil) lift of a pitching section: a nose-up rate q about the elastic axis moves
+// that point down by q (x_3/4 - x_ea) c, so the air there passes less far down (U_P smaller).
+SectionVelocity at_three_quarter_chord(SectionVelocity v, double chord, double elastic_axis_x_over_c) {
+  const double x34 = v.u_t >= 0.0 ? 0.75 : 0.25;  // from the leading edge
+  v.u_p -= v.pitch_rate * (x34 - elastic_axis_x_over_c) * chord;
+  return v;
+}
+
 }  // namespace
 
 double AirfoilModel::compressibility_factor(double mach) const {
@@ -76,7 +85,7 @@ BladeElementLoads blade_element_loads(const SectionVelocity& v, double chord, co
   out.reverse_flow = v.reverse_flow();
   if (q <= 0.0) return out;  // no relative flow: no loads
 
-  const double alpha_le = geometric_angle_of_attack(v);
+  const double alpha_le = geometric_angle_of_attack(at_three_quarter_chord(v, chord, elastic_axis_x_over_c));
   // Angle from the edge facing the flow: in reverse flow the trailing edge.
   double alpha = alpha_le;
   if (alpha > 0.5 * kRotorAeroPi) alpha -= kRotorAeroPi;

@@ -88,6 +88,27 @@ TEST(RotorKinematics, ElasticMotionTermsHaveTheClassicalSigns) {
   EXPECT_NEAR(section_velocity(g, op, r, kRotorAeroPi).u_p, -s.u_p, 1e-9);
 }
 
+// Precone about the hub centre: the section at span r circles at the hub-plane radius r cos beta_p, and
+// the rotor's rotation resolved on the tilted blade axis pitches it nose up at Omega sin beta (beta the
+// precone plus the flap slope), on top of the elastic twist rate; without inflow the air still meets
+// the coned section edge-on (U_P = 0).
+TEST(RotorKinematics, PreconeSlowsTheSectionAndPitchesItAtOmegaSinBeta) {
+  RotorGeometry g = mr1();
+  OperatingState op;
+  op.omega = 104.72;
+  const double r = 1.5, bp = 6.0 * kDeg;
+  EXPECT_EQ(section_velocity(g, op, r, 0.3).pitch_rate, 0.0);
+  g.precone = bp;
+  const SectionVelocity v = section_velocity(g, op, r, 0.3);
+  EXPECT_NEAR(v.u_t, op.omega * r * std::cos(bp), 1e-12);
+  EXPECT_NEAR(v.u_p, 0.0, 1e-12);
+  EXPECT_NEAR(v.pitch_rate, op.omega * std::sin(bp), 1e-12);
+  SectionMotion m;
+  m.flap_slope = 0.02;
+  m.twist_rate = 0.7;
+  EXPECT_NEAR(section_velocity(g, op, r, 0.3, m).pitch_rate, op.omega * std::sin(bp + 0.02) + 0.7, 1e-12);
+}
+
 TEST(RotorKinematics, ReverseFlowRegionAtMu025IsTheRetreatingSideCircle) {
   const RotorGeometry g = mr1();
   OperatingState op;

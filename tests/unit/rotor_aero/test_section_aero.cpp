@@ -36,6 +36,30 @@ TEST(SectionAero, SymmetricAirfoilAtZeroAlphaHasNoLiftButDrag) {
   EXPECT_NEAR(m.lift, 0.0, 1e-12);
 }
 
+// A steady nose-up pitch rate q about the quarter chord lifts like the angle q c / (2 U) (thin-airfoil
+// theory: the onset flow at the three-quarter chord), with the lift still normal to the onset flow at the
+// axis; in reverse flow that point is the quarter chord itself, so a quarter-chord axis feels nothing.
+TEST(SectionAero, PitchRateLiftsLikeTheAngleAtTheThreeQuarterChord) {
+  const AirfoilModel naca;
+  const Atmosphere air;
+  const double u = 150.0, c = 0.2, q = 30.0;
+  SectionVelocity v = velocity(u, 0.0, 2 * kDeg);
+  v.pitch_rate = q;
+  const BladeElementLoads l = blade_element_loads(v, c, naca, air);
+  const BladeElementLoads e =
+      blade_element_loads(velocity(u, 0.0, 2 * kDeg + std::atan(q * c / (2 * u))), c, naca, air);
+  EXPECT_NEAR(l.alpha, e.alpha, 1e-14);
+  EXPECT_NEAR(l.coefficients.cl, e.coefficients.cl, 1e-12);
+  EXPECT_NEAR(l.fz, l.lift, 1e-9 * l.lift);  // U_P = 0: the lift stays along +z
+  // about the mid chord the three-quarter chord is c/4 away: half the effect
+  const BladeElementLoads h = blade_element_loads(v, c, naca, air, 0.5);
+  EXPECT_NEAR(h.alpha - 2 * kDeg, std::atan(q * c / (4 * u)), 1e-14);
+  SectionVelocity rv = velocity(-u, 0.0, 2 * kDeg);
+  const BladeElementLoads r0 = blade_element_loads(rv, c, naca, air);
+  rv.pitch_rate = q;
+  EXPECT_NEAR(blade_element_loads(rv, c, naca, air).alpha, r0.alpha, 1e-15);
+}
+
 TEST(SectionAero, LowMachLiftSlopeFollowsPrandtlGlauert) {
   for (auto corr : {CompressibilityCorrection::kPrandtlGlauert, CompressibilityCorrection::kKarmanTsien}) {
     AirfoilModel m;

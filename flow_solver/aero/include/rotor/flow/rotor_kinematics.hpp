@@ -17,8 +17,13 @@
 //   U_P  perpendicular, positive when the air passes DOWN through the disc (inflow, blade flapping up).
 //        U_P = -V_rel . z'. The inflow angle is phi = atan2(U_P, U_T); alpha = theta - phi.
 //   U_R  radial (spanwise), positive outward along x'. U_R = V_rel . x'.
-// To first order: U_T = Omega r + mu_x Omega R sin psi + v_dot + U_R0 v',
+// To first order: U_T = Omega r cos beta_p + mu_x Omega R sin psi + v_dot + U_R0 v',
 //                 U_P = (mu_z Omega R + v_i) + w_dot + U_R0 (beta_p + w'),   U_R0 = mu_x Omega R cos psi.
+// r is the span along the undeformed blade axis, coned by beta_p about the hub centre, so the section
+// sits at the hub-plane radius r cos beta_p (the flap displacement w is left out of the position).
+// Pitch rate: the section turns nose up about x' at theta_x_dot + Omega sin beta, the rotor's rotation
+// resolved on the tilted blade axis (a coned blade's sections pitch like the body of an aircraft in a
+// banked turn); section_aero.hpp takes its lift at the three-quarter chord.
 // Angles in radians; r, w in m.
 #include <functional>
 
@@ -73,6 +78,7 @@ struct SectionMotion {
   double lag_slope = 0.0;      ///< v' = dv/dr [-] (lead positive)
   double lag_rate = 0.0;       ///< v_dot [m/s], +y (toward the leading edge)
   double elastic_twist = 0.0;  ///< theta_x [rad], nose up positive, added to the geometric pitch
+  double twist_rate = 0.0;     ///< theta_x_dot [rad/s], nose up
 };
 
 struct SectionVelocity {
@@ -82,6 +88,9 @@ struct SectionVelocity {
   double pitch = 0.0;       ///< total pitch of the chord about x' [rad], nose up, incl. elastic twist
   double flap_angle = 0.0;  ///< beta = precone + w' [rad] (local frame tilt)
   double lag_angle = 0.0;   ///< zeta = v' [rad]
+  /// Nose-up rotation rate of the section about x' relative to still air [rad/s]: theta_x_dot +
+  /// Omega sin(beta).
+  double pitch_rate = 0.0;
 
   [[nodiscard]] double normal_speed() const;  ///< sqrt(U_T^2 + U_P^2): the speed the section feels
   [[nodiscard]] double inflow_angle() const;  ///< phi = atan2(U_P, U_T) in (-pi, pi]
@@ -91,7 +100,7 @@ struct SectionVelocity {
 /// Geometric pitch theta(x, psi) = theta0 + theta1c cos psi + theta1s sin psi + twist(x) [rad].
 double blade_pitch(const RotorGeometry& g, const OperatingState& op, double x, double psi);
 
-/// Velocity seen by the section at radius r [m] and azimuth psi [rad].
+/// Velocity seen by the section at span r [m] (the radius of an unconed blade) and azimuth psi [rad].
 /// @param inflow_velocity induced inflow v_i [m/s], positive DOWN through the disc (along -z).
 SectionVelocity section_velocity(const RotorGeometry& g, const OperatingState& op, double r, double psi,
                                  const SectionMotion& motion = {}, double inflow_velocity = 0.0);

@@ -19,6 +19,12 @@
 // Defaults: a0 = 2 pi, alpha_s = 14 deg, cd0 = 0.008, k = 0.25 /rad^2 (cd ~ 0.011 at 6 deg), typical of
 // NACA 0012 at Re ~ 2e6; not fitted to any rotor data.
 //
+// Pitch rate (SectionVelocity::pitch_rate q, nose up about the elastic axis x_ea): the angle of attack is
+// taken from the onset flow at the three-quarter chord of the edge facing the flow, where the rotation
+// adds the upward air velocity q (x_3/4 - x_ea) c (thin-airfoil theory: a steady pitch rate about the
+// quarter chord lifts like an angle q c / (2 U)); the lift direction and the dynamic pressure stay those
+// of the onset flow at the elastic axis.
+//
 // Reverse flow (U_T < 0): the air meets the trailing edge first. The angle of attack is then measured
 // from the trailing edge (alpha_TE = alpha -+ pi, in [-pi/2, pi/2]), the same coefficient model is used
 // with the lift perpendicular to the onset flow in the rotated sense, and the aerodynamic centre (and the
