@@ -82,10 +82,14 @@ std::vector<double> WholeBladeLoads::stations(double r_root, double max_spacing)
   return r;
 }
 
-flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads) {
+flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads, double precone) {
   std::vector<double> r, fy, fz;
   for (const auto& L : loads) r.push_back(L.r), fy.push_back(L.fy), fz.push_back(L.fz);
-  return flow::integrate_blade(r, fy, fz);
+  flow::BladeLoadIntegrals b = flow::integrate_blade(r, fy, fz);
+  // integrate_blade's arm is r itself; the loads' arm about the shaft is r cos(precone)
+  b.torque *= std::cos(precone);
+  b.flap_moment *= std::cos(precone);
+  return b;
 }
 
 WholeBladeLoads::BladeElement blade_element_of(const RotorSetup& r, const flow::OperatingState& op,

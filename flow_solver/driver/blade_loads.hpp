@@ -18,12 +18,13 @@ namespace rotor::flow_driver {
 
 struct RotorSetup;
 
-/// Sectional load at radius r: force and moment per unit span in hub axes, moment about the quarter
+/// Sectional load at span r (the radius when unconed; the hub-plane radius is r cos(precone)): force and
+/// moment per unit span in hub axes, moment about the quarter
 /// chord (the CFD moment axis and the blade elements' elastic axis), and the section coefficients.
 /// The CFD coefficients are on the local rotational speed, the blade elements' on their onset speed
 /// sqrt(U_T^2 + U_P^2); the two differ by the inflow and the advance ratio only.
 struct SpanLoad {
-  double r = 0.0;                       ///< [m]
+  double r = 0.0;                       ///< span along the coned blade axis [m]
   double fx = 0.0, fy = 0.0, fz = 0.0;  ///< [N/m]
   double mx = 0.0, my = 0.0, mz = 0.0;  ///< [N m/m]
   double cn = 0.0, cc = 0.0, cl = 0.0, cd = 0.0, cm = 0.0;
@@ -70,8 +71,10 @@ class WholeBladeLoads {
 };
 
 /// One blade's thrust, torque and flap moment from span loads on increasing stations (trapezoid; see
-/// rotor_loads.hpp).
-flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads);
+/// rotor_loads.hpp), the blade coned by precone [rad] about the hub centre: the loads are per unit span
+/// r, the thrust int fz dr, and the torque and flap moment take the hub-plane radius r cos(precone) as
+/// their arm.
+flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads, double precone);
 
 /// Blade-element loads of the case's blade at azimuth psi [rad] and rotor state op, with the induced
 /// inflow ratio lambda_i(x) (positive down, on the full-speed tip speed of the setup) and the elastic

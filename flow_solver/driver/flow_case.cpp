@@ -215,9 +215,6 @@ std::vector<std::string> driver_warnings(const config::Case& c) {
     if (c.flow().load_stations_size() > 0) w.push_back("flow.load_stations is ignored in a 2-D run");
     return w;
   }
-  if (c.rotor().precone_deg() != 0)
-    w.push_back("rotor.precone_deg (" + std::to_string(c.rotor().precone_deg()) +
-                " deg) is not modelled: the blade grid is flat in the hub plane");
   if (c.rotor().has_droop())
     w.push_back("rotor.droop is not modelled: the blade grid has a straight pitch axis");
   if (c.flow().inflow().has_prescribed_wake() && c.flow().inflow().model() != config::Inflow::PRESCRIBED_WAKE)
@@ -278,12 +275,13 @@ std::function<double(double)> pitch_of(const config::Case& c) {
   return [tr, tw, collective](double r) { return collective + interpolate(tr, tw, r); };
 }
 
-/// The blade of the case for rotor_aero: uniform chord, table twist, no precone (see RotorSetup).
+/// The blade of the case for rotor_aero: uniform chord, table twist, precone (see RotorSetup).
 flow::RotorGeometry geometry_of(const config::Case& c) {
   flow::RotorGeometry geo;
   geo.blade_count = c.rotor().blades();
   geo.radius = c.rotor().radius();
   geo.chord = c.rotor().chord();
+  geo.precone = c.rotor().precone_deg() * kDeg;
   std::vector<double> tx, tw;
   for (const auto& row : c.rotor().sections())
     tx.push_back(row.radius() / geo.radius), tw.push_back(row.twist_deg() * kDeg);
@@ -368,6 +366,7 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.dpsi_rad = n.azimuth_step_deg() * kDeg;
   s.advance_ratio = c.operating().advance_ratio();
   s.shaft_tilt_rad = c.operating().shaft_tilt_deg() * kDeg;
+  s.precone_rad = c.rotor().precone_deg() * kDeg;
   s.hover_steps = n.hover_steps();
   s.forward_revolutions = n.forward_revolutions();
   s.periodicity_tolerance = n.forward_periodicity_tolerance();

@@ -46,7 +46,7 @@ void apply_overrides(config::Case& c, const Overrides& o);
 /// generators need). Every problem names the field and a fix; empty when the case can run.
 std::vector<config::Problem> driver_problems(const config::Case& c);
 
-/// Warnings for inputs that are accepted but only approximately modelled (e.g. precone).
+/// Warnings for inputs that are accepted but only approximately modelled (e.g. droop).
 std::vector<std::string> driver_warnings(const config::Case& c);
 
 /// Chordwise plane of the grid from flow.grid: ni = chordwise (raised by one when even, since the
@@ -85,6 +85,9 @@ struct RotorSetup {
   double omega_rad_s = 0.0, tip_mach = 0.0, omega_nd = 0.0;
   double dpsi_rad = 0.0;  ///< azimuth per time step
   double advance_ratio = 0.0, shaft_tilt_rad = 0.0;
+  /// rotor.precone_deg: the blade grid (built flat along +x) is coned by it about the hub centre
+  /// (flow::cone_blade_grid), and the blade elements take it too (geometry.precone).
+  double precone_rad = 0.0;
   int hover_steps = 2000;
   int forward_revolutions = 1;         ///< numerics.forward_revolutions
   double periodicity_tolerance = 0.0;  ///< numerics.forward_periodicity_tolerance (0: all revolutions)
@@ -109,7 +112,7 @@ struct RotorSetup {
     int max_updates = 8;
   } wake;
   /// The same blade for the quasi-steady blade-element loads inboard of the root plane (blade_loads.hpp):
-  /// chord, table twist, no precone (the CFD grid is flat too, so the two agree at the blend).
+  /// chord, table twist and the precone of the CFD grid, so the two agree at the blend.
   flow::RotorGeometry geometry;
   flow::OperatingState operating;  ///< full rotor speed, collective, cyclic, mu, shaft tilt
   double root_radius_m = 0.0;      ///< rotor.root_radius: inboard end of the loaded blade

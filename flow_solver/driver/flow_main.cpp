@@ -200,6 +200,7 @@ JsonObject summary_rotor(const config::Case& c, const RotorSetup& r, const Outco
   const double thrust = r.blades * o.blade.thrust, torque = r.blades * o.blade.torque;
   j.number("tip_mach", r.tip_mach).number("advance_ratio", r.advance_ratio).integer("blades", r.blades);
   j.number("omega_rad_s", r.omega_rad_s).number("collective_deg", c.operating().collective_deg());
+  j.number("precone_deg", c.rotor().precone_deg());
   j.number("azimuth_step_deg", r.dpsi_rad / kDeg).number("dt_nd", r.options.dt);
   j.number("azimuth_marched_deg", blade_azimuth(r, o.solver->time()) / kDeg);
   j.number("thrust_N", thrust).number("torque_Nm", torque).number("power_W", torque * r.omega_rad_s);

@@ -1,6 +1,8 @@
 // Files of a rotor-flow run folder: sectional loads, surface pressures, residual history, VTK grids, and
-// the small JSON records (summary.json, run.json). SI units; radii in metres, coordinates in metres in the
-// hub rotating frame (DESIGN.md §3: x radial, y toward the leading edge, z up).
+// the small JSON records (summary.json, run.json). SI units; coordinates in metres in the hub rotating
+// frame (DESIGN.md §3: x radial, y toward the leading edge, z up along the shaft); station radii r in
+// metres along the blade's pitch axis, which rotor.precone_deg cones up out of the hub plane (the
+// hub-plane radius is then r cos(precone)); forces per metre of that span, in hub axes.
 #pragma once
 
 #include <fstream>
@@ -14,9 +16,9 @@
 
 namespace rotor::flow_driver {
 
-/// Thrust and torque of ONE blade (whole-blade loads, blade_loads.hpp): T = int f_z dr along +z, and
-/// Q = -int r f_y dr: drag points aft (toward -y, the leading edge faces +y), so r f_y < 0 resists the
-/// rotation and the shaft supplies Q > 0; the power is Q Omega.
+/// Thrust and torque of ONE blade (whole-blade loads, blade_loads.hpp): T = int f_z dr along +z (the
+/// shaft), and Q = -int r cos(precone) f_y dr: drag points aft (toward -y, the leading edge faces +y), so
+/// f_y < 0 resists the rotation and the shaft supplies Q > 0; the power is Q Omega.
 struct BladeLoads {
   double thrust = 0.0;  ///< [N]
   double torque = 0.0;  ///< [N m]

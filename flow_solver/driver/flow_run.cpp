@@ -196,7 +196,8 @@ class March {
   void whole_blade_loads(const flow::PotentialSolver& s, Outcome& o, const StepState& st) {
     o.whole_blade.emplace(span_loads(flow::section_loads(s, o.lo)),
                           blade_element_of(r_, st.op, st.psi, inflow_.field(st.psi, st.speed), elastic_));
-    last_ = integrate(o.whole_blade->at(o.whole_blade->stations(r_.root_radius_m, 0.25 * r_.chord_m)));
+    last_ = integrate(o.whole_blade->at(o.whole_blade->stations(r_.root_radius_m, 0.25 * r_.chord_m)),
+                      r_.precone_rad);
     last_psi_ = st.psi;
     record_.record(st.psi, last_);
     o.blade = {last_.thrust, last_.torque};
@@ -423,6 +424,14 @@ void march_forward(const RotorSetup& r, MotionSchedule& motion, March& m, Outcom
                   (r.forward_revolutions > 1 ? "s" : "") + " in forward flight";
 }
 
+/// The blade grid of the case: built along +x at the collective and twist, then coned. The grid motion
+/// pitches and deforms it in its coned blade frame (grid_motion.hpp).
+flow::Grid blade_grid(const RotorSetup& r) {
+  flow::Grid g = flow::make_blade_grid(flow::naca4(r.airfoil), r.spec);
+  if (r.precone_rad != 0.0) flow::cone_blade_grid(g, r.precone_rad);
+  return g;
+}
+
 }  // namespace
 
 flow::LoadOptions rotor_load_options(const RotorSetup& r) {
@@ -452,7 +461,7 @@ struct RotorRun::State {
 };
 
 RotorRun::RotorRun(const RotorSetup& r, const fs::path& out) : r_(r) {
-  const flow::Grid g = flow::make_blade_grid(flow::naca4(r.airfoil), r.spec);
+  const flow::Grid g = blade_grid(r);
   std::cerr << "rotor-flow: " << (r.advance_ratio > 0 ? "forward flight" : "hover") << ", M_tip "
             << r.tip_mach << ", " << g.ni << "x" << g.nj << "x" << g.nk << " C-H grid, dt " << r.options.dt
             << " (c/a_inf, " << r.dpsi_rad / kDeg << " deg), inflow " << to_string(r.inflow)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <regex>
 
@@ -442,11 +443,13 @@ std::vector<double> vts_points(const fs::path& p) {
   return out;
 }
 
-/// tiny_hover lifting: collective_deg, 0.3 deg steps marched to a settled thrust; extra goes into flow.
+/// tiny_hover lifting: collective_deg, 0.3 deg steps marched to a settled thrust; extra goes into flow,
+/// rotor_extra into rotor.
 fs::path lifting_hover(const fs::path& dir, const std::string& name, double collective,
-                       const std::string& extra) {
+                       const std::string& extra, const std::string& rotor_extra = "") {
   std::string text = read_text(kHover);
   text.replace(text.find("collective_deg: 0"), 17, "collective_deg: " + std::to_string(collective));
+  text.replace(text.find("airfoil: \"0012\""), 15, "airfoil: \"0012\" " + rotor_extra);
   text.replace(text.find("azimuth_step_deg: 0.15"), 22, "azimuth_step_deg: 0.3");
   text.replace(text.find("hover_steps: 30"), 15, "hover_steps: 3000");
   text.replace(text.rfind('}'), 1, extra + "\n}");
@@ -519,4 +522,128 @@ TEST(RotorFlow, OncePerRevolutionElasticTwistEqualsCyclicPitch) {
   std::printf("cyclic against elastic twist: largest blade-thrust difference %.2e N of %.1f N\n", worst,
               peak);
   EXPECT_LT(worst, 1e-9 * peak);
+}
+
+namespace {
+
+constexpr double kPrecone = 6.0 * std::numbers::pi / 180.0;
+
+/// The tiny lifting hover at collective [deg] and precone [deg], run once per test program.
+const fs::path& precone_hover(double collective, double precone) {
+  static const fs::path dir = temp_dir("rotor-flow-precone");
+  static std::map<std::pair<double, double>, fs::path> runs;
+  auto it = runs.find({collective, precone});
+  if (it == runs.end()) {
+    const std::string name = "c" + std::to_string(collective) + "_p" + std::to_string(precone);
+    it = runs.emplace(std::pair{collective, precone},
+                      lifting_hover(dir, name, collective, "", "precone_deg: " + std::to_string(precone)))
+             .first;
+  }
+  return it->second;
+}
+
+double thrust_of(const fs::path& run) {
+  return parse_json(run / "summary.json").fields().at("thrust_N").number_value();
+}
+
+/// Trapezoid integral of y(x).
+double trapezoid(const std::vector<double>& x, const std::vector<double>& y) {
+  double sum = 0;
+  for (std::size_t m = 1; m < x.size(); ++m) sum += 0.5 * (y[m] + y[m - 1]) * (x[m] - x[m - 1]);
+  return sum;
+}
+
+}  // namespace
+
+// rotor.precone_deg cones the blade grid about the hub centre: every surface node of the 6 deg run is
+// the flat run's node turned by 6 deg about the hub's y axis (tip up), so the pitch axis at the tip
+// (a quarter chord behind the leading edge, the span R from the hub) stands R sin(beta_p) above the hub
+// plane.
+TEST(RotorFlow, PreconeConesTheBladeGridAboutTheHub) {
+  const auto flat = vts_points(precone_hover(4, 0) / "surface.vts");
+  const auto cone = vts_points(precone_hover(4, 6) / "surface.vts");
+  ASSERT_EQ(flat.size(), cone.size());
+  ASSERT_EQ(flat.size(), 3u * 25u * 11u);  // 25 wall nodes on each of the 11 blade stations
+  const double c = std::cos(kPrecone), s = std::sin(kPrecone);
+  double gap = 0;
+  for (std::size_t n = 0; n < flat.size(); n += 3) {
+    const double x = flat[n], y = flat[n + 1], z = flat[n + 2];
+    gap = std::max({gap, std::abs(cone[n] - (c * x - s * z)), std::abs(cone[n + 1] - y),
+                    std::abs(cone[n + 2] - (s * x + c * z))});
+  }
+  const std::size_t tip = 3 * 25 * 10, le = tip + 3 * 12;  // the tip station's upper TE and its LE
+  const double axis_x = 0.75 * cone[le] + 0.25 * cone[tip],
+               axis_z = 0.75 * cone[le + 2] + 0.25 * cone[tip + 2];
+  std::printf(
+      "precone 6 deg: surface nodes within %.1e m of the turned flat surface; tip pitch axis at "
+      "z / R = %.9f (sin beta_p %.9f)\n",
+      gap, axis_z / 1.143, s);
+  // m; the VTK file keeps 9 significant digits (5e-9 m at 1 m), three roundings enter each comparison
+  EXPECT_LT(gap, 2e-8);
+  EXPECT_NEAR(axis_z / 1.143, s, 1e-8);
+  EXPECT_NEAR(axis_x / 1.143, c, 1e-8);
+  // modelled now: no warning, and the summary records it
+  const fs::path& run = precone_hover(4, 6);
+  EXPECT_EQ(read_text(run.parent_path() / (run.filename().string() + ".log")).find("rotor.precone_deg"),
+            std::string::npos);
+  EXPECT_EQ(parse_json(run / "summary.json").fields().at("precone_deg").number_value(), 6.0);
+}
+
+// The thrust of the coned rotor in blade-element terms (no inflow model; linear lift). A section at span
+// s circles at s cos(beta) (the tip at Omega R cos beta), so it meets the air at the same angle but at
+// cos^2 beta of the dynamic pressure, and its normal force tilts by beta: cos^3 beta of the flat rotor's
+// thrust per unit lift coefficient, times the Prandtl-Glauert factor of the slower section. On top of
+// that the rotation about z has the component Omega sin(beta) along the coned blade axis: the sections
+// pitch nose up at that rate (like an aircraft's body in a banked turn), which lifts like the angle
+// (c / 2s) tan(beta) at the three-quarter chord (thin-airfoil theory) whatever the collective.
+//  (a) thrust per collective: T(beta, 4) - T(beta, 0) = cos^3 beta PG T(0, 4), the pitch-rate lift
+//      cancelling. Tolerance 0.5 %: each settled thrust is good to the stop test's 0.1 % (0.25 % on the
+//      difference), the superposition of the two angles (up to 6.5 deg) to ~alpha^2 / 6 = 0.2 %.
+//  (b) the pitch-rate lift at zero collective (a symmetric section lifts): T(beta, 0) / T(0, 4) =
+//      cos^3 beta tan(beta) / (2 theta) w, w = int s L(s) ds / int s^2 L(s) ds for the flat rotor's
+//      lift per unit angle L(s): strip theory, which does not say how the 3-D flow spreads the inboard-
+//      weighted 1/s angle. The bounds are its two weightings: the blade-element one, L ~ 1 (s^2
+//      dynamic pressure), and the flat CFD run's own loading, whose root plane (dPhi/dr = 0, a
+//      reflection plane) loads the inboard stations more; 2 % on each for the settling.
+// Measured: (a) 0.98334 against 0.98334, (b) 0.204 between 0.179 and 0.205, T(6 deg) / T(0) 1.19 at 4 deg
+// (not cos^3 beta = 0.984: the pitch-rate lift outweighs it).
+TEST(RotorFlow, PreconeTiltsTheThrustAndPitchesTheSections) {
+  const double flat4 = thrust_of(precone_hover(4, 0));
+  const double cone4 = thrust_of(precone_hover(4, 6)), cone0 = thrust_of(precone_hover(0, 6));
+  const double R = 1.143, c = 0.1905, root = 0.2286, M = 0.3, theta = 4.0 * std::numbers::pi / 180.0;
+  const double cb = std::cos(kPrecone);
+  // blade-element integrals over the span (the tiny case's root plane is its blade root)
+  std::vector<double> s, pg_flat, pg_cone;
+  for (int m = 0; m <= 400; ++m) {
+    const double r = root + (R - root) * m / 400.0, x = r / R;
+    s.push_back(r / c);
+    pg_flat.push_back(x * x / std::sqrt(1 - M * M * x * x));
+    pg_cone.push_back(x * x * cb * cb * cb / std::sqrt(1 - M * M * x * x * cb * cb));
+  }
+  const double slope = (cone4 - cone0) / flat4,
+               slope_expected = trapezoid(s, pg_cone) / trapezoid(s, pg_flat);
+  EXPECT_NEAR(slope, slope_expected, 5e-3);
+  // the pitch-rate lift: strip estimates with the blade-element and the flat CFD loading
+  const auto w_of = [&](const std::vector<double>& ss, const std::vector<double>& L) {
+    std::vector<double> sL, s2L;
+    for (std::size_t m = 0; m < ss.size(); ++m)
+      sL.push_back(ss[m] * L[m]), s2L.push_back(ss[m] * ss[m] * L[m]);
+    return trapezoid(ss, sL) / trapezoid(ss, s2L);
+  };
+  std::vector<double> cfd_s, cfd_cn;  // sections.csv: station,r,cn,...; cn on the local speed Omega s
+  for (const auto& row : read_csv(precone_hover(4, 0) / "sections.csv"))
+    cfd_s.push_back(row[1] / c), cfd_cn.push_back(row[2]);
+  const double k = cb * cb * cb * std::tan(kPrecone) / (2 * theta);
+  const double w_be = w_of(s, std::vector<double>(s.size(), 1.0)), w_cfd = w_of(cfd_s, cfd_cn);
+  const double pitch_rate_lift = cone0 / flat4;
+  std::printf(
+      "precone 6 deg: thrust per collective %.5f (expected %.5f); zero-collective thrust %.2f N = "
+      "%.4f of the flat 4 deg rotor's (strip estimates %.4f .. %.4f); T(6 deg) / T(0) at 4 deg %.4f "
+      "(cos^3 beta %.4f)\n",
+      slope, slope_expected, cone0, pitch_rate_lift, k * w_be, k * w_cfd, cone4 / flat4, cb * cb * cb);
+  ASSERT_LT(w_be, w_cfd);
+  EXPECT_GT(pitch_rate_lift, 0.98 * k * w_be);
+  EXPECT_LT(pitch_rate_lift, 1.02 * k * w_cfd);
+  // and it is lift at every CFD station, not a net of opposite loads
+  for (const auto& row : read_csv(precone_hover(0, 6) / "sections.csv")) EXPECT_GT(row[2], 0.0) << row[1];
 }

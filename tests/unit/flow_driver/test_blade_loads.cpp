@@ -89,7 +89,7 @@ TEST(WholeBladeLoads, StationsAndThrustCoverTheWholeBlade) {
   ASSERT_EQ(st.size(), 5u + 4u);  // 0.1 .. 0.34 in 5 steps of 0.06, then the 4 CFD stations
   EXPECT_DOUBLE_EQ(st.front(), 0.1);
   for (std::size_t m = 1; m < st.size(); ++m) EXPECT_GT(st[m], st[m - 1]);
-  const auto I = rotor::flow_driver::integrate(b.at(st));
+  const auto I = rotor::flow_driver::integrate(b.at(st), 0.0);
   EXPECT_NEAR(I.thrust, 50.0 * (1.0 - 0.01), 1e-12);  // int 100 r dr
   // r fy and r fz are quadratic: the trapezoid rule on these stations, not the exact integral
   double torque = 0.0, flap = 0.0;
