@@ -121,7 +121,8 @@ std::vector<Station> print_cp_rms(const FlowRun& run, const PressureTable& t) {
 // 0 deg, 1500 rpm (Table 1): a symmetric section at zero pitch in hover must give Cp_upper = Cp_lower
 // and no lift at every station, after 180 deg of azimuth (caradonna_tung_0deg_1500rpm_marched.pbtxt). The
 // measurement itself is not exactly symmetric (printed C_L up to 0.012: precone, model asymmetry,
-// recirculation); the gate is on the computation.
+// recirculation); the gate is on the computation, run without the precone (a coned section lifts: with
+// 0.5 deg C_L 0.009 at 0.50R, see the case file).
 TEST(CaradonnaTungHover, ZeroCollectiveGivesSymmetricPressuresAndNoLift) {
   const auto t = read_pressure_table(kTables / "ct_table01_0deg_1500rpm_M0520.txt");
   // a fixed march of 720 steps: why, see the test-local case file
