@@ -49,7 +49,9 @@ SectionVelocity section_velocity(const RotorGeometry& g, const OperatingState& o
   s.pitch = blade_pitch(g, op, r / g.radius, psi) + m.elastic_twist;
   s.flap_angle = beta;
   s.lag_angle = zeta;
-  s.pitch_rate = m.twist_rate + op.omega * sb;  // Omega z . x'
+  // the cyclic turning with the azimuth, the elastic twist rate, and Omega z . x'
+  s.pitch_rate =
+      op.omega * (op.theta1s * std::cos(psi) - op.theta1c * std::sin(psi)) + m.twist_rate + op.omega * sb;
   return s;
 }
 

@@ -90,8 +90,8 @@ TEST(RotorKinematics, ElasticMotionTermsHaveTheClassicalSigns) {
 
 // Precone about the hub centre: the section at span r circles at the hub-plane radius r cos beta_p, and
 // the rotor's rotation resolved on the tilted blade axis pitches it nose up at Omega sin beta (beta the
-// precone plus the flap slope), on top of the elastic twist rate; without inflow the air still meets
-// the coned section edge-on (U_P = 0).
+// precone plus the flap slope), on top of the elastic twist rate and the cyclic's rate; without inflow
+// the air still meets the coned section edge-on (U_P = 0).
 TEST(RotorKinematics, PreconeSlowsTheSectionAndPitchesItAtOmegaSinBeta) {
   RotorGeometry g = mr1();
   OperatingState op;
@@ -107,6 +107,14 @@ TEST(RotorKinematics, PreconeSlowsTheSectionAndPitchesItAtOmegaSinBeta) {
   m.flap_slope = 0.02;
   m.twist_rate = 0.7;
   EXPECT_NEAR(section_velocity(g, op, r, 0.3, m).pitch_rate, op.omega * std::sin(bp + 0.02) + 0.7, 1e-12);
+  // the cyclic pitch turns with the azimuth: d/dt (theta1c cos psi + theta1s sin psi) at psi_dot = Omega
+  op.theta1c = 2.0 * kDeg, op.theta1s = -1.0 * kDeg;
+  const double psi = 0.3, h = 1e-6;
+  const double cyclic_rate =
+      op.omega * (blade_pitch(g, op, r / g.radius, psi + h) - blade_pitch(g, op, r / g.radius, psi - h)) /
+      (2 * h);
+  EXPECT_NEAR(section_velocity(g, op, r, psi, m).pitch_rate - (op.omega * std::sin(bp + 0.02) + 0.7),
+              cyclic_rate, 1e-8);
 }
 
 TEST(RotorKinematics, ReverseFlowRegionAtMu025IsTheRetreatingSideCircle) {

@@ -21,9 +21,10 @@
 //                 U_P = (mu_z Omega R + v_i) + w_dot + U_R0 (beta_p + w'),   U_R0 = mu_x Omega R cos psi.
 // r is the span along the undeformed blade axis, coned by beta_p about the hub centre, so the section
 // sits at the hub-plane radius r cos beta_p (the flap displacement w is left out of the position).
-// Pitch rate: the section turns nose up about x' at theta_x_dot + Omega sin beta, the rotor's rotation
-// resolved on the tilted blade axis (a coned blade's sections pitch like the body of an aircraft in a
-// banked turn); section_aero.hpp takes its lift at the three-quarter chord.
+// Pitch rate: the section turns nose up about x' at Omega (theta1s cos psi - theta1c sin psi) (the
+// cyclic) + theta_x_dot + Omega sin beta, the last the rotor's rotation resolved on the tilted blade axis
+// (a coned blade's sections pitch like the body of an aircraft in a banked turn); section_aero.hpp takes
+// its lift at the three-quarter chord.
 // Angles in radians; r, w in m.
 #include <functional>
 
@@ -88,8 +89,8 @@ struct SectionVelocity {
   double pitch = 0.0;       ///< total pitch of the chord about x' [rad], nose up, incl. elastic twist
   double flap_angle = 0.0;  ///< beta = precone + w' [rad] (local frame tilt)
   double lag_angle = 0.0;   ///< zeta = v' [rad]
-  /// Nose-up rotation rate of the section about x' relative to still air [rad/s]: theta_x_dot +
-  /// Omega sin(beta).
+  /// Nose-up rotation rate of the section about x' relative to still air [rad/s]: the cyclic's
+  /// Omega (theta1s cos psi - theta1c sin psi) + theta_x_dot + Omega sin(beta).
   double pitch_rate = 0.0;
 
   [[nodiscard]] double normal_speed() const;  ///< sqrt(U_T^2 + U_P^2): the speed the section feels
