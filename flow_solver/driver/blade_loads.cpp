@@ -92,21 +92,41 @@ flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads, double pr
   return b;
 }
 
+namespace {
+
+/// The section motion of the deformation at span at [m]: slopes, twist and their rates in SI units.
+flow::SectionMotion section_motion(const std::vector<flow::ElasticStation>& elastic,
+                                   const std::vector<flow::ElasticStation>& rate, double at, double chord,
+                                   double a_inf, double precone) {
+  flow::SectionMotion m;
+  if (!elastic.empty()) {
+    const flow::ElasticStation e = flow::interpolate_elastic(elastic, at / chord);
+    m.flap_slope = e.w_slope, m.lag_slope = e.v_slope, m.elastic_twist = e.phi;
+  }
+  if (!rate.empty()) {  // chords per c / a_inf = a_inf [m/s]; rad per c / a_inf = a_inf / c [rad/s]
+    const flow::ElasticStation d = flow::interpolate_elastic(rate, at / chord);
+    m.flap_rate = (d.w * std::cos(precone) + d.u * std::sin(precone)) * a_inf;
+    m.lag_rate = d.v * a_inf;
+    m.twist_rate = d.phi * a_inf / chord;
+  }
+  return m;
+}
+
+}  // namespace
+
 WholeBladeLoads::BladeElement blade_element_of(const RotorSetup& r, const flow::OperatingState& op,
                                                double psi, std::function<double(double x)> lambda_i,
-                                               std::vector<flow::ElasticStation> elastic) {
+                                               std::vector<flow::ElasticStation> elastic,
+                                               std::vector<flow::ElasticStation> elastic_rate) {
   flow::Atmosphere air;
   air.density = r.rho_inf;
   air.speed_of_sound = r.a_inf;
   // the inflow ratios are on the full-speed tip speed (also during the spin-up)
   const double tip_speed = r.omega_rad_s * r.radius_m;
   return [geo = r.geometry, op, psi, air, tip_speed, chord = r.chord_m, radius = r.radius_m,
-          lambda_i = std::move(lambda_i), elastic = std::move(elastic)](double at) {
-    flow::SectionMotion m;  // slopes and twist of the deformation (its rates are not applied here)
-    if (!elastic.empty()) {
-      const flow::ElasticStation e = flow::interpolate_elastic(elastic, at / chord);
-      m.flap_slope = e.w_slope, m.lag_slope = e.v_slope, m.elastic_twist = e.phi;
-    }
+          lambda_i = std::move(lambda_i), elastic = std::move(elastic),
+          rate = std::move(elastic_rate)](double at) {
+    const flow::SectionMotion m = section_motion(elastic, rate, at, chord, air.speed_of_sound, geo.precone);
     const auto v = flow::section_velocity(geo, op, at, psi, m, lambda_i(at / radius) * tip_speed);
     return span_load(at, flow::blade_element_loads(v, chord, flow::AirfoilModel{}, air, 0.25));
   };

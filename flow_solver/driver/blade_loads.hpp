@@ -77,11 +77,14 @@ class WholeBladeLoads {
 flow::BladeLoadIntegrals integrate(const std::vector<SpanLoad>& loads, double precone);
 
 /// Blade-element loads of the case's blade at azimuth psi [rad] and rotor state op, with the induced
-/// inflow ratio lambda_i(x) (positive down, on the full-speed tip speed of the setup) and the elastic
-/// deformation's slopes and twist (stations in chords, as the grid motion; empty: rigid). The rates of
-/// the deformation are not applied to the blade elements.
+/// inflow ratio lambda_i(x) (positive down, on the full-speed tip speed of the setup), the elastic
+/// deformation's slopes and twist (stations in chords, the coned blade frame of the grid motion; empty:
+/// rigid) and its rate (the same stations, per unit nd time c / a_inf; empty: none): the flap and lag
+/// velocities and the twist rate of the section. The flap velocity is taken along the shaft (rotor_aero's
+/// w_dot): w_dot cos(precone) + u_dot sin(precone) of the coned frame's rates.
 WholeBladeLoads::BladeElement blade_element_of(const RotorSetup& r, const flow::OperatingState& op,
                                                double psi, std::function<double(double x)> lambda_i,
-                                               std::vector<flow::ElasticStation> elastic = {});
+                                               std::vector<flow::ElasticStation> elastic = {},
+                                               std::vector<flow::ElasticStation> elastic_rate = {});
 
 }  // namespace rotor::flow_driver

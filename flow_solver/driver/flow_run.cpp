@@ -159,8 +159,12 @@ class March {
     return true;
   }
 
-  /// The elastic deformation the grid was moved to for the coming step (for the blade elements).
-  void set_elastic(std::vector<flow::ElasticStation> e) { elastic_ = std::move(e); }
+  /// The elastic deformation the grid was moved to for the coming step and its rate (for the blade
+  /// elements).
+  void set_elastic(std::vector<flow::ElasticStation> e, std::vector<flow::ElasticStation> rate) {
+    elastic_ = std::move(e);
+    elastic_rate_ = std::move(rate);
+  }
 
   /// One time step at the current frame; false when the solver failed (NaN or divergence).
   bool step(flow::PotentialSolver& s, Outcome& o, const StepState& st) {
@@ -194,8 +198,9 @@ class March {
   /// CFD from the root plane out, blade elements with the step's inflow inboard; one blade's thrust,
   /// torque and flap moment, recorded at the step's azimuth for the inflow forcing.
   void whole_blade_loads(const flow::PotentialSolver& s, Outcome& o, const StepState& st) {
-    o.whole_blade.emplace(span_loads(flow::section_loads(s, o.lo)),
-                          blade_element_of(r_, st.op, st.psi, inflow_.field(st.psi, st.speed), elastic_));
+    o.whole_blade.emplace(
+        span_loads(flow::section_loads(s, o.lo)),
+        blade_element_of(r_, st.op, st.psi, inflow_.field(st.psi, st.speed), elastic_, elastic_rate_));
     last_ = integrate(o.whole_blade->at(o.whole_blade->stations(r_.root_radius_m, 0.25 * r_.chord_m)),
                       r_.precone_rad);
     last_psi_ = st.psi;
@@ -241,8 +246,8 @@ class March {
   std::ofstream history_, inflow_log_;
   RotorInflow inflow_;
   AzimuthLoads record_;
-  flow::BladeLoadIntegrals last_;              // one blade, last step
-  std::vector<flow::ElasticStation> elastic_;  // of the coming step
+  flow::BladeLoadIntegrals last_;                             // one blade, last step
+  std::vector<flow::ElasticStation> elastic_, elastic_rate_;  // of the coming step
   double last_psi_ = 0.0;
   std::vector<double> thrust_;  // rotor thrust (N_b x blade) per step
   int window_ = 1;
@@ -257,12 +262,14 @@ class MotionSchedule {
  public:
   MotionSchedule(const RotorSetup& r, const flow::Grid& g)
       : r_(r), ref_(g), weight_(flow::shearing_weights(g)) {
-    if (!r.elastic_steady.empty()) elastic_ = [&r](double psi) { return case_deformation(r, psi); };
+    if (!r.elastic_steady.empty()) elastic_ = [&r](double psi) { return case_elastic_motion(r, psi); };
+    harmonic_ = static_cast<bool>(elastic_);
     steady_ =
         r.cyclic_cos_rad == 0 && r.cyclic_sin_rad == 0 && r.elastic_cos.empty() && r.elastic_sin.empty();
   }
   void set_elastic(ElasticMotionFn f) {
     elastic_ = std::move(f);
+    harmonic_ = false;
     steady_ = false;
     at_rest_ = false;
   }
@@ -275,25 +282,27 @@ class MotionSchedule {
     at_rest_ = steady_ && amplitude == 1.0;
     flow::BladeMotion m;
     m.pitch = amplitude * (r_.cyclic_cos_rad * std::cos(psi) + r_.cyclic_sin_rad * std::sin(psi));
-    if (elastic_) m.elastic = scaled(elastic_(psi), amplitude);
+    if (elastic_) {
+      m.elastic = scaled(elastic_(psi), amplitude);
+      rate_ = elastic_rate_of(m.elastic, psi, amplitude);
+    }
     s.set_grid_positions(flow::deformed_positions(ref_, m, weight_));
     applied_ = std::move(m.elastic);
   }
   /// The elastic deformation of the last apply() (empty for a rigid blade).
   const std::vector<flow::ElasticStation>& elastic() const { return applied_; }
+  /// Its rate per unit nd time (empty for a rigid blade).
+  const std::vector<flow::ElasticStation>& elastic_rate() const { return rate_; }
 
  private:
-  static std::vector<flow::ElasticStation> case_deformation(const RotorSetup& r, double psi) {
-    std::vector<flow::ElasticStation> e = r.elastic_steady;
-    const auto add = [&](const std::vector<flow::ElasticStation>& h, double f) {
-      for (std::size_t m = 0; m < h.size(); ++m) {
-        e[m].u += f * h[m].u, e[m].v += f * h[m].v, e[m].w += f * h[m].w, e[m].phi += f * h[m].phi;
-        e[m].v_slope += f * h[m].v_slope, e[m].w_slope += f * h[m].w_slope;
-      }
-    };
-    add(r.elastic_cos, std::cos(psi));
-    add(r.elastic_sin, std::sin(psi));
-    return e;
+  // The case's once-per-revolution motion has its rate in closed form (the azimuth advancing at the
+  // rotor speed; the growth of the amplitude in the spin-up is left out). A deformation from outside is
+  // known only step by step: the difference from the last step's is the rate the moving grid gives the
+  // CFD as well.
+  std::vector<flow::ElasticStation> elastic_rate_of(const std::vector<flow::ElasticStation>& e, double psi,
+                                                    double amplitude) const {
+    if (harmonic_) return scaled(case_elastic_rate(r_, psi, amplitude * r_.omega_nd), amplitude);
+    return elastic_difference_rate(e, applied_, r_.options.dt);
   }
   static std::vector<flow::ElasticStation> scaled(std::vector<flow::ElasticStation> e, double f) {
     for (auto& s : e) s.u *= f, s.v *= f, s.w *= f, s.phi *= f, s.v_slope *= f, s.w_slope *= f;
@@ -304,7 +313,8 @@ class MotionSchedule {
   flow::Grid ref_;
   std::vector<double> weight_;
   ElasticMotionFn elastic_;
-  std::vector<flow::ElasticStation> applied_;
+  bool harmonic_ = false;  // elastic_ is the case's flow.elastic_motion
+  std::vector<flow::ElasticStation> applied_, rate_;
   bool steady_ = false;   // the motion does not depend on the azimuth
   bool at_rest_ = false;  // a steady motion wholly applied
 };
@@ -331,7 +341,7 @@ void march_hover(const RotorSetup& r, MotionSchedule& motion, March& m, Outcome&
     }
     m.apply_inflow(*o.solver, st);
     motion.apply(*o.solver, st.psi, st.speed);
-    m.set_elastic(motion.elastic());
+    m.set_elastic(motion.elastic(), motion.elastic_rate());
     if (!m.step(*o.solver, o, st)) {
       o.stop_reason = std::string("solver ") + flow::to_string(o.status);
       return;
@@ -384,7 +394,7 @@ bool march_revolution(const RotorSetup& r, MotionSchedule& motion, March& m, Out
     o.solver->set_frame(f);
     m.apply_inflow(*o.solver, st);
     motion.apply(*o.solver, st.psi, 1.0);
-    m.set_elastic(motion.elastic());
+    m.set_elastic(motion.elastic(), motion.elastic_rate());
     if (!m.step(*o.solver, o, st)) {
       o.stop_reason = std::string("solver ") + flow::to_string(o.status);
       return false;
@@ -451,6 +461,46 @@ double blade_azimuth(const RotorSetup& r, double t) {
   if (t < tr)
     return r.omega_nd * (0.5 * t - tr / (2 * std::numbers::pi) * std::sin(std::numbers::pi * t / tr));
   return r.omega_nd * (t - 0.5 * tr);
+}
+
+namespace {
+
+// e += f h, field by field (h at e's stations).
+void add_scaled(std::vector<flow::ElasticStation>& e, const std::vector<flow::ElasticStation>& h, double f) {
+  for (std::size_t m = 0; m < h.size(); ++m) {
+    e[m].u += f * h[m].u, e[m].v += f * h[m].v, e[m].w += f * h[m].w, e[m].phi += f * h[m].phi;
+    e[m].v_slope += f * h[m].v_slope, e[m].w_slope += f * h[m].w_slope;
+  }
+}
+
+}  // namespace
+
+std::vector<flow::ElasticStation> case_elastic_motion(const RotorSetup& r, double psi) {
+  std::vector<flow::ElasticStation> e = r.elastic_steady;
+  add_scaled(e, r.elastic_cos, std::cos(psi));
+  add_scaled(e, r.elastic_sin, std::sin(psi));
+  return e;
+}
+
+std::vector<flow::ElasticStation> case_elastic_rate(const RotorSetup& r, double psi, double psi_rate) {
+  std::vector<flow::ElasticStation> d;
+  for (const auto& s : r.elastic_steady) d.push_back({s.r});  // the steady part has no rate
+  add_scaled(d, r.elastic_cos, -psi_rate * std::sin(psi));
+  add_scaled(d, r.elastic_sin, psi_rate * std::cos(psi));
+  return d;
+}
+
+std::vector<flow::ElasticStation> elastic_difference_rate(const std::vector<flow::ElasticStation>& now,
+                                                          const std::vector<flow::ElasticStation>& before,
+                                                          double dt) {
+  std::vector<flow::ElasticStation> d = now;
+  for (auto& s : d) {
+    const flow::ElasticStation b =
+        before.empty() ? flow::ElasticStation{} : flow::interpolate_elastic(before, s.r);
+    s.u = (s.u - b.u) / dt, s.v = (s.v - b.v) / dt, s.w = (s.w - b.w) / dt, s.phi = (s.phi - b.phi) / dt;
+    s.v_slope = (s.v_slope - b.v_slope) / dt, s.w_slope = (s.w_slope - b.w_slope) / dt;
+  }
+  return d;
 }
 
 struct RotorRun::State {

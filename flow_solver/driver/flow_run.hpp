@@ -12,10 +12,10 @@
 //     numerics.forward_periodicity_tolerance (when > 0).
 //   every step: the cyclic pitch and the elastic deformation (flow.elastic_motion, or the function given
 //     to RotorRun::set_elastic_motion) move the blade grid to the step's end position (the grid
-//     velocities follow from the positions); the induced inflow (flow_inflow.hpp) is advanced and applied
-//     before the solve, and the
-//     whole-blade loads (blade_loads.hpp: CFD, blade elements inboard of the root plane) give thrust,
-//     torque and the inflow forcing after it.
+//     velocities follow from the positions); the blade elements take the deformation and its rate
+//     (case_elastic_rate, or elastic_difference_rate for set_elastic_motion); the induced inflow
+//     (flow_inflow.hpp) is advanced and applied before the solve, and the whole-blade loads (blade_loads.hpp:
+//     CFD, blade elements inboard of the root plane) give thrust, torque and the inflow forcing after it.
 // Files written while marching: residual.csv, history.csv (step,time_nd,azimuth_deg,mu,blade_thrust_N,
 // blade_torque_Nm,residual_l2,subiterations, then fz_N_m at each history station), and with an inflow
 // model inflow.csv (step,azimuth_deg,mu,ct,c1s,c1c,l0,l1s,l1c, then the lambda_i applied at each CFD
@@ -82,6 +82,17 @@ double blade_azimuth(const RotorSetup& r, double t);
 /// flow::ElasticStation), for the end of the coming step.
 using ElasticMotionFn = std::function<std::vector<flow::ElasticStation>(double psi)>;
 
+/// The case's flow.elastic_motion at azimuth psi [rad]: steady + cos psi + sin psi parts (chords, rad).
+std::vector<flow::ElasticStation> case_elastic_motion(const RotorSetup& r, double psi);
+/// Its rate d/dt = psi_rate d/dpsi, psi_rate [rad per nd time] (Omega c / a_inf at full speed): every
+/// field per unit nd time, at the case's stations.
+std::vector<flow::ElasticStation> case_elastic_rate(const RotorSetup& r, double psi, double psi_rate);
+/// The rate of a deformation known step by step: (now - before) / dt per field, at now's stations, with
+/// before interpolated there (interpolate_elastic); before empty: the undeformed blade.
+std::vector<flow::ElasticStation> elastic_difference_rate(const std::vector<flow::ElasticStation>& now,
+                                                          const std::vector<flow::ElasticStation>& before,
+                                                          double dt);
+
 /// The march in its two parts (the benchmarks time them apart).
 class RotorRun {
  public:
@@ -89,7 +100,8 @@ class RotorRun {
   RotorRun(const RotorSetup& r, const std::filesystem::path& out);
   ~RotorRun();
   /// Replaces the case's flow.elastic_motion: f gives the deformation for each coming step (a structural
-  /// solution, say); the grid follows it through the moving-grid machinery.
+  /// solution, say); the grid follows it through the moving-grid machinery, and the blade elements take
+  /// it with its step difference as the rate (elastic_difference_rate).
   void set_elastic_motion(ElasticMotionFn f);
   /// The hover run (or the hover start of a forward-flight case) until it settles or the step budget.
   void hover(const std::atomic<bool>& stop);

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "../coupling/process_runner.hpp"
+#include "rotor/flow/section_aero.hpp"
 
 using namespace rotor::testing;
 namespace fs = std::filesystem;
@@ -646,4 +647,54 @@ TEST(RotorFlow, PreconeTiltsTheThrustAndPitchesTheSections) {
   EXPECT_LT(pitch_rate_lift, 1.02 * k * w_cfd);
   // and it is lift at every CFD station, not a net of opposite loads
   for (const auto& row : read_csv(precone_hover(0, 6) / "sections.csv")) EXPECT_GT(row[2], 0.0) << row[1];
+}
+
+// The rate of the case's once-per-revolution elastic motion reaches the blade elements inboard of the
+// root plane: a uniform flap w = W sin(psi) (no slope, no twist: the blade heaves) moves the section at
+// 0.3 m, inboard of the 0.4 m root plane, at w_dot = Omega W cos(psi) along the shaft. Its load there must
+// be rotor_aero's section model fed that motion (sections_at_load_stations.csv keeps 10 digits), and
+// differ from the rigid section's by the changed angle of attack atan(w_dot / Omega r): at psi = 180 deg
+// the blade moves down, the air meets it from below and the section lifts more.
+TEST(RotorFlow, ElasticFlapVelocityReachesTheInboardBladeElements) {
+  const auto dir = temp_dir("rotor-flow-elastic-rate");
+  std::string text = read_text(kHover);
+  text.replace(text.find("collective_deg: 0"), 17, "collective_deg: 4");
+  text.replace(text.find("azimuth_step_deg: 0.15"), 22, "azimuth_step_deg: 0.3 spin_up_deg: 30");
+  text.replace(text.find("hover_steps: 30"), 15, "hover_steps: 650");  // psi 0.3 * 650 - 30 / 2 = 180 deg
+  const double W = 0.01;                                               // m
+  text.replace(text.rfind('}'), 1,
+               "root_plane_radius: 0.4 load_stations: [0.3]\n"
+               "  elastic_motion { steady { radius: 0.6 } sin_psi { radius: 0.6 w: " +
+                   std::to_string(W) + " } }\n}");
+  const fs::path cfg = dir / "flap.pbtxt";
+  std::ofstream(cfg) << text;
+  auto p = run_flow({cfg.string(), "--out", (dir / "run").string(), "--threads", "1"}, dir / "log", 60);
+  ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+  const auto f = parse_json(dir / "run" / "summary.json").fields();
+  const double psi = f.at("azimuth_marched_deg").number_value() * std::numbers::pi / 180.0;
+  const double omega = f.at("omega_rad_s").number_value();
+  EXPECT_NEAR(psi, std::numbers::pi, 1e-9);
+  const auto loads = read_csv(dir / "run" / "sections_at_load_stations.csv");
+  ASSERT_EQ(loads.size(), 1u);
+  ASSERT_EQ(loads[0][1], 0.3);
+  const double fz = loads[0][9];  // station,r,cn,cc,cl,cd,cm,fx,fy,fz,...
+
+  rotor::flow::RotorGeometry geo;
+  geo.radius = 1.143, geo.chord = 0.1905;
+  rotor::flow::OperatingState op;
+  op.omega = omega, op.theta0 = 4.0 * std::numbers::pi / 180.0;
+  const auto section = [&](double w_dot) {
+    rotor::flow::SectionMotion m;
+    m.flap_rate = w_dot;
+    return rotor::flow::blade_element_loads(rotor::flow::section_velocity(geo, op, 0.3, psi, m), geo.chord,
+                                            rotor::flow::AirfoilModel{}, rotor::flow::Atmosphere{}, 0.25)
+        .fz;
+  };
+  const double w_dot = omega * W * std::cos(psi), moving = section(w_dot), rigid = section(0.0);
+  std::printf("blade element at 0.3 m, psi %.1f deg, w_dot %.3f m/s: fz %.4f N/m (model %.4f, rigid %.4f)\n",
+              psi * 180 / std::numbers::pi, w_dot, fz, moving, rigid);
+  EXPECT_NEAR(fz, moving, 1e-8 * std::abs(moving));
+  // linear lift: the load grows with the angle, atan(0.89 / 26.8) = 1.9 deg on the 4 deg pitch (the
+  // dynamic pressure, the lift's tilt and the drag's share change by well under 1 % of that)
+  EXPECT_NEAR(moving / rigid - 1, std::atan(-w_dot / (omega * 0.3)) / op.theta0, 0.02);
 }
