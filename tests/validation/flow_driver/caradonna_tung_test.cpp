@@ -303,21 +303,21 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
   check_table25_with_inflow(true);
 }
 
-// The settled transonic hover must stay settled when marched on. It does not: the Table 25 case with BEM
-// inflow and the stop test off keeps ~940 N and ||N|| 0.03 to step ~1800, then the residual grows (0.077
-// at step 2200, 0.16 at 2800, 0.77 at 3400, 1.2 at 4000) and the thrust wanders (1077 N at 3400, 1196 N
-// at 4000, 523 N at 4600; this test: 937.2 N, 0.0274 at step 1500, 1187.7 N, 1.25 at 4000). The growth sits
-// on the tip-slit cut pair next to the fold (i = ni/2 +- 1, j = 0) of the planes outboard of the tip, k
-// 22-29, where the flow relative to the grid is supersonic; the kutta_update option does not change it, and
-// the subcritical Table 17 case marched to 7000 steps stays at 238.7 N, ||N|| 0.011. The default stop test
-// ends the validation runs at ~1430-1540 steps, before it shows; the prescribed-wake run that needs a sixth
-// wake update (from ~3400 steps) is caught by it.
+// The settled transonic hover must stay settled when marched on. Its thrust now does, its residual not
+// quite: the Table 25 case with BEM inflow, 3 sub-iterations and the stop test off keeps 923.5-927.3 N
+// from step 1500 to 8000, but ||N|| grows from 0.0034 (step 2000) to 0.0155 (4000) and 0.034 (8000);
+// this test: 923.6 N, 0.0075 at step 1500, 924.4 N, 0.0155 at 4000 (2.07x). Before the far field
+// convected along the boundary, the thrust crept and from step ~1800 the residual grew (1.25 and 1188 N
+// at step 4000); with 2 sub-iterations the shocks closing the mid-span leading-edge supersonic bubbles
+// still start to oscillate after ~2500 steps (1078 N, ||N|| 0.98 at 4000). The late residual growth
+// with 3 sits at the outer C boundary ahead of the blade in the planes outboard of the tip.
 TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmStaysSettledWhenMarchedOn) {
   std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
-  const std::string from = "numerics { far_field: CHARACTERISTIC }";
+  const std::string from = "numerics { far_field: CHARACTERISTIC subiterations: 3 }";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(),
-               "numerics { far_field: CHARACTERISTIC hover_steps: 4000 hover_thrust_tolerance: 0 }");
+               "numerics { far_field: CHARACTERISTIC subiterations: 3 hover_steps: 4000 "
+               "hover_thrust_tolerance: 0 }");
   const std::string data = "\"../../shared/";
   if (text.find(data) != std::string::npos)
     text.replace(text.find(data), data.size(), "\"" + (fs::path(ROTOR_SHARED_DIR) / "").string());
