@@ -20,10 +20,10 @@
 // 3-D: C-H blade grids (root plane dPhi/dr = 0, far field on the outer radial plane, tip-slit fold with
 // a zero-volume flux balance); each cut point has one equation (mean of its two storage nodes'
 // balances), so the AF sub-iterations converge on lifting blades (measured: 8 deg hover, ||N|| down
-// 3e-5 in 48 Anderson-accelerated sweeps; 7e-7 with implicit_cut). The Kutta circulation is explicit
-// within the sweeps (SolverOptions::kutta_update); steps beyond dt ~ 0.2-0.25 c/a_inf diverge on the
-// reference grid (docs/status.md: the trailing-edge pair near the tip and the tip-slit fold region,
-// where the sub-iterations barely converge).
+// 3e-5 in 48 Anderson-accelerated sweeps; 7e-7 with implicit_cut). The Kutta circulation is explicit:
+// held within a step's sweeps (SolverOptions::kutta_update); steps beyond dt ~ 0.2-0.25 c/a_inf diverge on
+// the reference grid (docs/status.md: the trailing-edge pair near the tip and the tip-slit fold region, where
+// the sub-iterations barely converge).
 //
 // Call sequence:
 //   PotentialSolver s(grid, frame, options);
@@ -90,11 +90,11 @@ struct SolverOptions {
   /// EverySweep: each new Kutta value shifts the whole near-wake jump, which the next sweep meets as a
   /// forcing; with few sub-iterations at larger steps that leaves a spanwise-alternating circulation
   /// mode on the outer blade (tiny forward case, dt 0.21 c/a_inf, 4 sub-iterations: a 35/rev thrust
-  /// oscillation of 9 %, torque 18 % high). OncePerStep removes it there (periodic to 1e-3, loads within
-  /// 0.06 % of half the step) at the price of a circulation one step behind, but the transonic
-  /// prescribed-wake hover (Caradonna-Tung 2500 rpm) then fails to settle; so EverySweep stays the
-  /// default (docs/status.md).
-  KuttaUpdate kutta_update = KuttaUpdate::EverySweep;
+  /// oscillation of 9 %, torque 18 % high). OncePerStep (the default) removes it there (periodic to
+  /// 1e-3, loads within 0.06 % of half the step) at the price of a circulation one step behind. It was
+  /// not the default while the transonic hover drifted on long marches (a far-field fault, fixed);
+  /// the Caradonna-Tung validations now pass with either (docs/status.md).
+  KuttaUpdate kutta_update = KuttaUpdate::OncePerStep;
   double nu_c = 1.5;      ///< artificial density coefficient C
   double mach_c = 0.95;   ///< switching Mach number M_c
   bool bias_span = true;  ///< also bias density in zeta (3-D)
