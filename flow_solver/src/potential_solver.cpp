@@ -578,67 +578,77 @@ PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t b, std::
   return {fb + (ct * ps + cn * pc + t.upwind) / den, cn / den};
 }
 
-// q_t . grad Phi at boundary node b (inward neighbour c) as sum_t |U_t| (Phi_b - Phi_up,t): U_t are the
-// contravariant components of the relative velocity in the boundary's own grid directions, Phi_up,t the
-// upwind neighbour along t (disturbance beyond the vortex). Where those directions are degenerate (the
+// q_t . grad Phi at the boundary node of far-field pair p as sum_t |U_t| (Phi_b - Phi_up,t): U_t are the
+// contravariant components of the relative velocity in the boundary's own grid directions (the dual
+// basis of ff_basis_), Phi_up,t the upwind neighbour along t (3-D: the disturbance is Phi itself).
+PotentialSolver::Tangential PotentialSolver::tangential_upwind(std::size_t p) const {
+  if (ff_basis_.empty()) return {};
+  const TangentialBasis& tb = ff_basis_[p];
+  const std::size_t b = ff_pairs_[p].first;
+  const Vec3 q = grad_[b] - node_vf_[b] - node_xdot_[b];
+  Tangential out;
+  for (int m = 0; m < tb.count; ++m) {
+    const double U = dot(tb.dual[m], q);
+    const bool from_below = U > 0;
+    if (U == 0 || !(tb.has[m] & (from_below ? 1 : 2))) continue;  // no upwind neighbour along the boundary
+    out.weight += std::abs(U);
+    out.upwind += std::abs(U) * phi_[from_below ? b - tb.stride[m] : b + tb.stride[m]];
+  }
+  return out;
+}
+
+// The boundary's own grid directions at pair p's boundary node: the dual basis of the node tangents
+// (U_t = dual_t . q) and which neighbours along them exist. Where the tangents are degenerate (the
 // tip-slit fold) the term is left out. 2-D grids leave it out too: the Newton step's Jacobian pairs
 // each boundary node with its inward neighbour only (and the airfoil far field is subsonic).
-PotentialSolver::Tangential PotentialSolver::tangential_upwind(std::size_t b, std::size_t c) const {
+PotentialSolver::TangentialBasis PotentialSolver::tangential_basis(std::size_t p) const {
   const Grid& g = g_;
-  if (dims_ < 3) return {};
+  TangentialBasis tb;
+  if (dims_ < 3) return tb;
+  const auto [b, c] = ff_pairs_[p];
   const std::size_t gap = b > c ? b - c : c - b;
   int t[2], nt = 0;
-  for (int d = 0; d < dims_; ++d)
+  for (int d = 0; d < 3; ++d)
     if (gap != stride_[d]) t[nt++] = d;
-  const Vec3 q = grad_[b] - node_vf_[b] - node_xdot_[b];
-  double U[2] = {0.0, 0.0};
-  const Vec3& a0 = metric_dx_[t[0]][b];
-  const double g00 = dot(a0, a0);
-  if (nt == 1) {
-    if (g00 > 0) U[0] = dot(a0, q) / g00;
-  } else {
-    const Vec3& a1 = metric_dx_[t[1]][b];
-    const double g01 = dot(a0, a1), g11 = dot(a1, a1), det = g00 * g11 - g01 * g01;
-    if (!(det > 1e-6 * g00 * g11)) return {};
-    const double r0 = dot(a0, q), r1 = dot(a1, q);
-    U[0] = (g11 * r0 - g01 * r1) / det;
-    U[1] = (g00 * r1 - g01 * r0) / det;
-  }
+  const Vec3 &a0 = metric_dx_[t[0]][b], &a1 = metric_dx_[t[1]][b];
+  const double g00 = dot(a0, a0), g01 = dot(a0, a1), g11 = dot(a1, a1), det = g00 * g11 - g01 * g01;
+  if (!(det > 1e-6 * g00 * g11)) return tb;
+  tb.dual[0] = (1.0 / det) * (g11 * a0 - g01 * a1);
+  tb.dual[1] = (1.0 / det) * (g00 * a1 - g01 * a0);
   const int at[3] = {static_cast<int>(b % g.ni), static_cast<int>((b / g.ni) % (g.nj + 1)) - 1,
                      static_cast<int>(b / stride_[2])};
   const int last[3] = {g.ni - 1, g.nj - 1, g.nk - 1};
-  Tangential out;
-  for (int m = 0; m < nt; ++m) {
-    const int d = t[m], from = at[d] + (U[m] > 0 ? -1 : 1);
-    if (U[m] == 0 || from < 0 || from > last[d]) continue;  // no upwind neighbour along the boundary
-    const std::size_t up = U[m] > 0 ? b - stride_[d] : b + stride_[d];
-    out.weight += std::abs(U[m]);
-    out.upwind += std::abs(U[m]) * (phi_[up] - phi_far(up));
+  for (int m = 0; m < 2; ++m) {
+    tb.stride[m] = stride_[t[m]];
+    tb.has[m] = static_cast<std::uint8_t>((at[t[m]] > 0 ? 1 : 0) | (at[t[m]] < last[t[m]] ? 2 : 0));
   }
-  return out;
+  tb.count = 2;
+  return tb;
 }
 
 double PotentialSolver::far_field_value(std::size_t b, std::size_t c, bool steady) const {
   Vec3 e = g_.x[b] - g_.x[c];
   const double dn = norm(e);
   e *= 1.0 / dn;
-  return far_field_row(b, c, e, dn, steady, tangential_upwind(b, c)).value;
+  return far_field_row(b, c, e, dn, steady, Tangential{}).value;  // 2-D only (steady Newton)
 }
 
 PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t p, bool steady) const {
   const auto [b, c] = ff_pairs_[p];
-  return far_field_row(b, c, ff_dir_[p], ff_dist_[p], steady, tangential_upwind(b, c));
+  return far_field_row(b, c, ff_dir_[p], ff_dist_[p], steady, tangential_upwind(p));
 }
 
-// Directions and lengths of the far-field pairs, once per grid position.
+// Directions and lengths of the far-field pairs and their tangential bases, once per grid position.
 void PotentialSolver::compute_far_field_geometry() {
   ff_dir_.resize(ff_pairs_.size());
   ff_dist_.resize(ff_pairs_.size());
+  ff_basis_.resize(dims_ == 3 ? ff_pairs_.size() : 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t p = 0; p < ff_pairs_.size(); ++p) {
     Vec3 e = g_.x[ff_pairs_[p].first] - g_.x[ff_pairs_[p].second];
     ff_dist_[p] = norm(e);
     ff_dir_[p] = (1.0 / ff_dist_[p]) * e;
+    if (dims_ == 3) ff_basis_[p] = tangential_basis(p);
   }
 }
 
@@ -679,8 +689,7 @@ void PotentialSolver::apply_boundary_conditions(bool steady) {
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
-    for (std::size_t p = 0; p < pairs; ++p)
-      ff_tangential_[p] = tangential_upwind(ff_pairs_[p].first, ff_pairs_[p].second);
+    for (std::size_t p = 0; p < pairs; ++p) ff_tangential_[p] = tangential_upwind(p);
 #pragma omp for schedule(static)
     for (int k = 0; k < g_.nk; ++k)
       for (std::size_t p = k * block; p < (k + 1) * block; ++p) set(p);

@@ -261,7 +261,14 @@ class PotentialSolver {
   };
   FarFieldRow far_field_row(std::size_t b, std::size_t c, const Vec3& e, double dn, bool steady,
                             const Tangential& t) const;
-  Tangential tangential_upwind(std::size_t b, std::size_t c) const;
+  struct TangentialBasis {
+    Vec3 dual[2]{};           ///< dual basis of the boundary's two grid directions
+    std::size_t stride[2]{};  ///< index steps along them
+    std::uint8_t has[2]{};    ///< 1: a neighbour at - stride exists, 2: at + stride
+    int count = 0;            ///< 0 where left out (2-D, degenerate tangents)
+  };
+  Tangential tangential_upwind(std::size_t pair) const;
+  TangentialBasis tangential_basis(std::size_t pair) const;
   FarFieldRow far_field_row(std::size_t pair, bool steady) const;  ///< ff_pairs_[pair], cached geometry
   double far_field_value(std::size_t b, std::size_t c, bool steady) const;
   void compute_far_field_geometry();
@@ -298,6 +305,7 @@ class PotentialSolver {
   NodeArray div_frame_;                    // discrete divergence of the frame-velocity flux per node
   NodeArray div_grid_;                     // discrete divergence of the grid-velocity flux per node
   std::vector<Tangential> ff_tangential_;  // apply_boundary_conditions: per far-field pair
+  std::vector<TangentialBasis> ff_basis_;  // compute_far_field_geometry: per far-field pair (3-D)
   NodeVec3Array node_vf_, node_xdot_;      // frame velocity V_f(x) and grid velocity per node
   NodeArray frame_flux_[3];                // compute_frame_terms: frame-velocity flux per face
   Faces f_[3];
