@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -64,11 +66,32 @@ inline Process start(const std::vector<std::string>& argv, const std::string& st
   return p;
 }
 
-/// A fresh temporary directory per test.
+/// The directories temp_dir() made: removed when the test program ends with every test passed, kept
+/// for inspection when one failed (each suite run used to leave its run folders behind in /tmp).
+class TempDirs {
+ public:
+  void add(std::filesystem::path d) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.push_back(std::move(d));
+  }
+  ~TempDirs() {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ec;  // best effort: a folder still in use stays
+    for (const auto& d : dirs_) std::filesystem::remove_all(d, ec);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::filesystem::path> dirs_;
+};
+
+/// A fresh temporary directory per test (see TempDirs).
 inline std::filesystem::path temp_dir(const std::string& name) {
+  static TempDirs made;
   auto d = std::filesystem::temp_directory_path() / ("rotor-test-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  made.add(d);
   return d;
 }
 
