@@ -19,6 +19,23 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// f(a.x, b.x) for each deformation field x of a station (u, v, w, phi and the slopes; not the radius).
+template <class F>
+void each_field(flow::ElasticStation& a, const flow::ElasticStation& b, F f) {
+  f(a.u, b.u), f(a.v, b.v), f(a.w, b.w), f(a.phi, b.phi), f(a.v_slope, b.v_slope), f(a.w_slope, b.w_slope);
+}
+
+// e with every deformation field times f.
+std::vector<flow::ElasticStation> scaled(std::vector<flow::ElasticStation> e, double f) {
+  for (auto& s : e) each_field(s, s, [f](double& x, double) { x *= f; });
+  return e;
+}
+
+// e += f h, field by field (h at e's stations).
+void add_scaled(std::vector<flow::ElasticStation>& e, const std::vector<flow::ElasticStation>& h, double f) {
+  for (std::size_t m = 0; m < h.size(); ++m) each_field(e[m], h[m], [f](double& x, double y) { x += f * y; });
+}
 /// Least azimuth between PRESCRIBED_WAKE updates [deg]: the own tip's near-wake age for the reference
 /// grid (6 chords at R = 6 c: 57 deg), the time the new circulation needs to leave the cut there.
 constexpr double kMinWakePassDeg = 60.0;
@@ -304,10 +321,6 @@ class MotionSchedule {
     if (harmonic_) return scaled(case_elastic_rate(r_, psi, amplitude * r_.omega_nd), amplitude);
     return elastic_difference_rate(e, applied_, r_.options.dt);
   }
-  static std::vector<flow::ElasticStation> scaled(std::vector<flow::ElasticStation> e, double f) {
-    for (auto& s : e) s.u *= f, s.v *= f, s.w *= f, s.phi *= f, s.v_slope *= f, s.w_slope *= f;
-    return e;
-  }
 
   const RotorSetup& r_;
   flow::Grid ref_;
@@ -463,18 +476,6 @@ double blade_azimuth(const RotorSetup& r, double t) {
   return r.omega_nd * (t - 0.5 * tr);
 }
 
-namespace {
-
-// e += f h, field by field (h at e's stations).
-void add_scaled(std::vector<flow::ElasticStation>& e, const std::vector<flow::ElasticStation>& h, double f) {
-  for (std::size_t m = 0; m < h.size(); ++m) {
-    e[m].u += f * h[m].u, e[m].v += f * h[m].v, e[m].w += f * h[m].w, e[m].phi += f * h[m].phi;
-    e[m].v_slope += f * h[m].v_slope, e[m].w_slope += f * h[m].w_slope;
-  }
-}
-
-}  // namespace
-
 std::vector<flow::ElasticStation> case_elastic_motion(const RotorSetup& r, double psi) {
   std::vector<flow::ElasticStation> e = r.elastic_steady;
   add_scaled(e, r.elastic_cos, std::cos(psi));
@@ -497,8 +498,7 @@ std::vector<flow::ElasticStation> elastic_difference_rate(const std::vector<flow
   for (auto& s : d) {
     const flow::ElasticStation b =
         before.empty() ? flow::ElasticStation{} : flow::interpolate_elastic(before, s.r);
-    s.u = (s.u - b.u) / dt, s.v = (s.v - b.v) / dt, s.w = (s.w - b.w) / dt, s.phi = (s.phi - b.phi) / dt;
-    s.v_slope = (s.v_slope - b.v_slope) / dt, s.w_slope = (s.w_slope - b.w_slope) / dt;
+    each_field(s, b, [dt](double& x, double y) { x = (x - y) / dt; });
   }
   return d;
 }

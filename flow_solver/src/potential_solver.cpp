@@ -598,13 +598,11 @@ PotentialSolver::Tangential PotentialSolver::tangential_upwind(std::size_t p) co
 }
 
 // The boundary's own grid directions at pair p's boundary node: the dual basis of the node tangents
-// (U_t = dual_t . q) and which neighbours along them exist. Where the tangents are degenerate (the
-// tip-slit fold) the term is left out. 2-D grids leave it out too: the Newton step's Jacobian pairs
-// each boundary node with its inward neighbour only (and the airfoil far field is subsonic).
+// (U_t = dual_t . q) and which neighbours along them exist (3-D grids). Where the tangents are
+// degenerate (the tip-slit fold) the term is left out.
 PotentialSolver::TangentialBasis PotentialSolver::tangential_basis(std::size_t p) const {
   const Grid& g = g_;
   TangentialBasis tb;
-  if (dims_ < 3) return tb;
   const auto [b, c] = ff_pairs_[p];
   const std::size_t gap = b > c ? b - c : c - b;
   int t[2], nt = 0;
@@ -642,6 +640,8 @@ PotentialSolver::FarFieldRow PotentialSolver::far_field_row(std::size_t p, bool 
 void PotentialSolver::compute_far_field_geometry() {
   ff_dir_.resize(ff_pairs_.size());
   ff_dist_.resize(ff_pairs_.size());
+  // 2-D grids have no tangential term: the Newton step's Jacobian pairs each boundary node with its
+  // inward neighbour only (and the airfoil far field is subsonic)
   ff_basis_.resize(dims_ == 3 ? ff_pairs_.size() : 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t p = 0; p < ff_pairs_.size(); ++p) {
