@@ -991,7 +991,7 @@ void PotentialSolver::factor_row(int d, std::size_t n, double dtau, double& a, d
   const std::size_t w = n - stride_[d];
   const NodeArray& add = d == 0 ? f_[0].a0 : d == 1 ? f_[1].a1 : f_[2].a2;
   const double sc = sweep_scale_[n];
-  const double U = opt_.af_convection ? dtau * uc_[d][n] : 0.0;
+  const double U = convection_scale_ * dtau * uc_[d][n];
   factor_coefficients(sc * rt_[d][w] * add[w], sc * rt_[d][n] * add[n], d == 1 && kind_[n] == NodeKind::Wall,
                       U, a, b, c);
 }
@@ -1076,6 +1076,7 @@ void PotentialSolver::factor_and_solve(double dtau, bool steady) {
   ++times_.sweeps_calls;
   const Grid& g = g_;
   const double dt2 = dtau * dtau;
+  convection_scale_ = !opt_.af_convection ? 0.0 : steady ? 1.0 : 2.0;  // see SolverOptions::af_convection
   // Far-field rows are implicit in the sweep of their own direction: delta_b - w delta_c = defect_b
   // (w = sensitivity of the characteristic value to the inward neighbour). Lagging them (Dirichlet
   // in the sweep, reset afterwards) made the row next to the outer boundary the worst residual and
@@ -1158,7 +1159,7 @@ void PotentialSolver::assemble_nodes(int d, std::size_t n0, std::size_t n1, doub
   const double* add = (d == 0 ? f_[0].a0 : d == 1 ? f_[1].a1 : f_[2].a2).data();
   const double *rt = rt_[d].data(), *uc = uc_[d].data(), *sc = sweep_scale_.data();
   const NodeKind* kind = kind_.data();
-  const bool convect = opt_.af_convection;
+  const double cu = convection_scale_ * dtau;
   for (std::size_t n = n0; n < n1; ++n) {
     const NodeKind kn = kind[n];
     if (kn == NodeKind::Boundary || kn == NodeKind::Fold) {
@@ -1168,7 +1169,7 @@ void PotentialSolver::assemble_nodes(int d, std::size_t n0, std::size_t n1, doub
       continue;
     }
     factor_coefficients(sc[n] * rt[n - s] * add[n - s], sc[n] * rt[n] * add[n],
-                        d == 1 && kn == NodeKind::Wall, convect ? dtau * uc[n] : 0.0, fa_[n], fb_[n], fc_[n]);
+                        d == 1 && kn == NodeKind::Wall, cu * uc[n], fa_[n], fb_[n], fc_[n]);
     if (d == 1 && kn == NodeKind::Cut) fa_[n] = 0.0;  // the ghost side of a cut is lagged
   }
 }

@@ -77,9 +77,13 @@ struct SolverOptions {
   /// Anderson acceleration depth of the sub-iterations (0: plain AF sub-iterations), see anderson.hpp.
   int anderson_depth = 8;
   StepMethod step_method = StepMethod::Newton;
-  /// Keep the convective terms dtau U_k delta_k (from the time-linearised density) in the AF factors.
-  /// In 3-D the three-factor product of these terms makes the pseudo-time iteration diverge on some
-  /// grids (exactly parallel planes with a uniform gradient, test_3d.cpp); without them it converges.
+  /// Keep the convective terms of the time-linearised density in the AF factors: 2 dt U_k delta_k in
+  /// a time step (the linearised operator is (d_t + U d_x)^2 - a^2 d_xx: the mass change and the flux
+  /// each give one dt U delta), dtau U_k delta_k in the steady pseudo-time iteration. With half the
+  /// time-step term the shocks closing the leading-edge supersonic bubbles of the 2500 rpm hover began
+  /// to oscillate after ~2500 steps at 2 sub-iterations. In 3-D the three-factor product of these
+  /// terms makes the pseudo-time iteration diverge on some grids (exactly parallel planes with a
+  /// uniform gradient, test_3d.cpp); without them it converges.
   bool af_convection = true;
   /// Eta sweeps through the wake and slit cuts (the cut point's row couples both sides) instead of
   /// lagging the partner side by a sub-iteration. Faster sub-iterations at small steps (lifting hover,
@@ -324,6 +328,7 @@ class PotentialSolver {
   enum class NodeKind : std::uint8_t { Boundary, Solved, Wall, Cut, Fold };
   std::vector<NodeKind, StaggeredAllocator<NodeKind>> kind_;
   NodeArray sweep_scale_;   // dtau^2 a^2 / (rho vol) of the current factor_and_solve
+  double convection_scale_ = 0.0;  // the factors' dtau U multiplier (SolverOptions::af_convection)
   NodeArray fa_, fb_, fc_;  // factor rows of the current sweep direction, per node
   NodeArray step_x_;        // step(): the sub-iterate before the update (Anderson)
   AndersonMixer aa_{0};
