@@ -303,21 +303,20 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
   check_table25_with_inflow(true);
 }
 
-// The settled transonic hover must stay settled when marched on. Its thrust now does, its residual not
-// quite: the Table 25 case with BEM inflow, 3 sub-iterations and the stop test off keeps 923.5-927.3 N
-// from step 1500 to 8000, but ||N|| grows from 0.0034 (step 2000) to 0.0155 (4000) and 0.034 (8000);
-// this test: 923.6 N, 0.0075 at step 1500, 924.4 N, 0.0155 at 4000 (2.07x). Before the far field
-// convected along the boundary, the thrust crept and from step ~1800 the residual grew (1.25 and 1188 N
-// at step 4000); with 2 sub-iterations the shocks closing the mid-span leading-edge supersonic bubbles
-// still start to oscillate after ~2500 steps (1078 N, ||N|| 0.98 at 4000). The late residual growth
-// with 3 sits at the outer C boundary ahead of the blade in the planes outboard of the tip.
-TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmStaysSettledWhenMarchedOn) {
+// The settled transonic hover must stay settled when marched on: the Table 25 case with BEM inflow
+// (2 sub-iterations) and the stop test off, 4000 steps. Measured: 923.2 N and ||N|| 0.0089 at step 1500,
+// 924.86 N and 0.0043 at step 4000 (and 924.81-924.86 N, 0.0042-0.0044 from step 2000 to 8000). Before the
+// AF factors carried the full 2 dt U delta of the time linearisation, the shocks closing the mid-span
+// leading-edge supersonic bubbles began to oscillate after ~2500 steps (963 N, ||N|| 0.45 at step 4000);
+// before the far field convected along the boundary, the thrust crept and the residual grew from step
+// ~1800. With 3 sub-iterations the residual still creeps at the outer C boundary ahead of the blade in
+// the planes outboard of the tip (0.0029 at step 2000, 0.039 at 4000; the thrust stays within 0.3 %).
+TEST(CaradonnaTungHover, Transonic2500RpmStaysSettledWhenMarchedOn) {
   std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
-  const std::string from = "numerics { far_field: CHARACTERISTIC subiterations: 3 }";
+  const std::string from = "numerics { far_field: CHARACTERISTIC }";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(),
-               "numerics { far_field: CHARACTERISTIC subiterations: 3 hover_steps: 4000 "
-               "hover_thrust_tolerance: 0 }");
+               "numerics { far_field: CHARACTERISTIC hover_steps: 4000 hover_thrust_tolerance: 0 }");
   const std::string data = "\"../../shared/";
   if (text.find(data) != std::string::npos)
     text.replace(text.find(data), data.size(), "\"" + (fs::path(ROTOR_SHARED_DIR) / "").string());
