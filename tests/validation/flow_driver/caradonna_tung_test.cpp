@@ -303,20 +303,23 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
   check_table25_with_inflow(true);
 }
 
-// The settled transonic hover must stay settled when marched on: the Table 25 case with BEM inflow
-// (2 sub-iterations) and the stop test off, 4000 steps. Measured: 923.2 N and ||N|| 0.0089 at step 1500,
-// 924.86 N and 0.0043 at step 4000 (and 924.81-924.86 N, 0.0042-0.0044 from step 2000 to 8000). Before the
+// The settled transonic hover must stay settled when marched on: the Table 25 case with BEM inflow (one
+// sub-iteration, as shipped) and the stop test off, 4000 steps. Measured: 923.4 N and ||N|| 0.0125 at
+// step 1500, 924.87 N and 0.0012 at step 4000 (924.83-924.87 N and ||N|| 7e-4 - 1.3e-3 from step 4000 to
+// 8000). With 2 sub-iterations: 923.2 N, 0.0089 at 1500, 924.86 N, 0.0043 at 4000 (flat to 8000). Before the
 // AF factors carried the full 2 dt U delta of the time linearisation, the shocks closing the mid-span
-// leading-edge supersonic bubbles began to oscillate after ~2500 steps (963 N, ||N|| 0.45 at step 4000);
-// before the far field convected along the boundary, the thrust crept and the residual grew from step
-// ~1800. With 3 sub-iterations the residual still creeps at the outer C boundary ahead of the blade in
-// the planes outboard of the tip (0.0029 at step 2000, 0.039 at 4000; the thrust stays within 0.3 %).
+// leading-edge supersonic bubbles began to oscillate after ~2500 steps at 2 sub-iterations (963 N, ||N||
+// 0.45 at step 4000); before the far field convected along the boundary, the thrust crept and the
+// residual grew from step ~1800. With 3 sub-iterations ||N|| still creeps (0.0029 at step 2000, 0.039 at
+// 4000; the thrust within 0.3 %): at the tip-slit pair next to the fold outboard of the tip and, growing,
+// on the row next to the outer C boundary ahead of the blade (docs/status.md).
 TEST(CaradonnaTungHover, Transonic2500RpmStaysSettledWhenMarchedOn) {
   std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
-  const std::string from = "numerics { far_field: CHARACTERISTIC }";
+  const std::string from = "numerics { far_field: CHARACTERISTIC subiterations: 1 }";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(),
-               "numerics { far_field: CHARACTERISTIC hover_steps: 4000 hover_thrust_tolerance: 0 }");
+               "numerics { far_field: CHARACTERISTIC subiterations: 1 hover_steps: 4000 "
+               "hover_thrust_tolerance: 0 }");
   const std::string data = "\"../../shared/";
   if (text.find(data) != std::string::npos)
     text.replace(text.find(data), data.size(), "\"" + (fs::path(ROTOR_SHARED_DIR) / "").string());
