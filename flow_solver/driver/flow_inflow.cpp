@@ -49,7 +49,7 @@ bool RotorInflow::dynamic() const {
 }
 
 void RotorInflow::advance(const AzimuthLoads& record, double psi, const flow::BladeLoadIntegrals& now,
-                          double mu_x, double mu_z) {
+                          double mu_x, double mu_z, bool at_speed) {
   if (r_.inflow == InflowModel::kPittPeters) {
     forcing_ = rotor_loads_of(r_, record, psi, now);
     pitt_peters_.step(r_.dpsi_rad, forcing_.forcing(), mu_x, mu_z);
@@ -57,6 +57,7 @@ void RotorInflow::advance(const AzimuthLoads& record, double psi, const flow::Bl
     harmonics_ = {s(0), s(1), s(2)};
   } else if (r_.inflow == InflowModel::kDrees) {
     if (record.empty()) return;  // no loads before the first step
+    if (!at_speed) window_.clear(), next_ = 0;
     const auto n_rev = static_cast<std::size_t>(std::lround(2 * std::numbers::pi / r_.dpsi_rad));
     if (window_.size() < n_rev)
       window_.push_back(now);

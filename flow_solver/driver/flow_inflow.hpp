@@ -95,9 +95,10 @@ class RotorInflow {
   /// DREES or PITT_PETERS: updated from the loads every step (BEM and none are fixed).
   bool dynamic() const;
   /// Advances the model over one azimuth step dpsi with the loads of the last step (rotor at psi) and
-  /// the free stream (mu_x, mu_z) of the coming step.
+  /// the free stream (mu_x, mu_z) of the coming step. at_speed false (the spin-up): Drees forgets the
+  /// loads it has averaged, so its revolution mean holds only steps at full rotor speed.
   void advance(const AzimuthLoads& record, double psi, const flow::BladeLoadIntegrals& now, double mu_x,
-               double mu_z);
+               double mu_z, bool at_speed = true);
   /// lambda_i(x = r/R) of the present state at azimuth psi; bem_scale: fraction of the BEM inflow
   /// (spin-up). A copy of the state: it stays valid as the model goes on (it refers to the setup).
   std::function<double(double x)> field(double psi, double bem_scale) const;

@@ -132,7 +132,7 @@ class March {
   void apply_inflow(flow::PotentialSolver& s, const StepState& st) {
     if (inflow_.dynamic()) {
       const double mu_x = st.mu * std::cos(r_.shaft_tilt_rad), mu_z = st.mu * std::sin(r_.shaft_tilt_rad);
-      inflow_.advance(record_, last_psi_, last_, mu_x, mu_z);
+      inflow_.advance(record_, last_psi_, last_, mu_x, mu_z, st.speed >= 1.0);
       s.set_induced_velocity(inflow_.velocity(s.grid(), st.psi, st.speed));
     } else if (r_.inflow == InflowModel::kBem || r_.inflow == InflowModel::kPrescribedWake) {
       // the BEM table scaled with the rotor speed, or the wake's partial inflow once built

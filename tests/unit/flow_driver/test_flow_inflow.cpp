@@ -50,3 +50,27 @@ TEST(InflowHarmonics, LinearInRadiusAndFirstHarmonicInAzimuth) {
   EXPECT_NEAR(h.at(0.5, kPi / 2), 0.05 - 0.01, 1e-15);
   EXPECT_NEAR(h.at(1.0, kPi), 0.05 - 0.04, 1e-15);
 }
+
+// Drees drives the inflow with the mean thrust of the last revolution of steps; steps of the spin-up
+// (rotor below full speed) must not enter it, or the first forward revolution would be driven partly by
+// the lighter thrust of the hover start.
+TEST(RotorInflow, DreesMeanHoldsOnlyStepsAtFullSpeed) {
+  rotor::flow_driver::RotorSetup r;
+  r.blades = 2, r.radius_m = 1.0, r.rho_inf = 1.0, r.omega_rad_s = 1.0, r.dpsi_rad = 90.0 * kPi / 180.0;
+  r.inflow = rotor::flow_driver::InflowModel::kDrees;
+  rotor::flow_driver::RotorInflow inflow(r);
+  AzimuthLoads rec(r.dpsi_rad);
+  const auto drive = [&](double thrust, bool at_speed) {
+    rec.record(0.0, {thrust, 0.0, 0.0});
+    inflow.advance(rec, 0.0, {thrust, 0.0, 0.0}, 0.0, 0.0, at_speed);
+    return inflow.forcing().thrust;
+  };
+  drive(0.1, false);
+  drive(0.2, false);
+  EXPECT_NEAR(drive(0.3, false), 2 * 0.3, 1e-12);  // in the spin-up only the latest step
+  EXPECT_NEAR(drive(1.0, true), 2 * (0.3 + 1.0) / 2, 1e-12);  // the last spin-up step, then full speed
+  drive(1.0, true);
+  drive(1.0, true);
+  EXPECT_NEAR(drive(1.0, true), 2 * 1.0, 1e-12);  // a revolution (4 steps) at full speed
+  EXPECT_GT(inflow.harmonics().l0, 0.0);           // hover momentum inflow from that thrust
+}

@@ -7,6 +7,7 @@
 // lambda_i actually handed to the solver at each CFD blade station (column lambda_i_r<radius in m>),
 // read back from PotentialSolver::induced_velocity(). The models write
 // lambda_i(x, psi) = l0 + l1s x sin psi + l1c x cos psi.
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 
@@ -22,6 +23,9 @@ const fs::path kPittPetersCase =
     kSource / "tests/validation/flow_driver/caradonna_tung_forward_8deg_mu020_pitt_peters.pbtxt";
 constexpr int kHoverSteps = 240;
 constexpr int kRevolution = 720;
+// The spin-up (90 deg at 0.5 deg) is below full speed up to row 178; the Drees mean forgets the loads
+// before that step's (row 177), so a row's mean starts there at the earliest.
+constexpr std::size_t kFirstLoadsAtSpeed = 177;
 constexpr double kRadius = 1.143;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -79,7 +83,7 @@ FlowRun planar_wake_run() {
 }  // namespace
 
 // Drees: C_T is the rotor's mean over the last revolution of steps before the step (N_b x the blade
-// thrust of history.csv; over all steps so far when fewer), lambda0 Glauert's momentum inflow for it, kx =
+// thrust of history.csv; over all steps since the end of the spin-up when fewer), lambda0 Glauert's momentum inflow for it, kx =
 // 4/3 (1 - cos chi - 1.8 mu^2) / sin chi and ky = -2 mu at chi = atan(mu / lambda0) (untilted shaft, mu_z =
 // 0). Asserted against those equations at every step of the revolution (1e-8 relative: the CSV keeps 10
 // digits), the applied station values against l0 + l1s x sin psi + l1c x cos psi, kx > 0 so that the downwash
@@ -105,8 +109,9 @@ TEST(ForwardFlightInflow, DreesInflowLoadsTheRearOfTheDiscAndLowersTheThrust) {
   double ct_err = 0.0, l0_err = 0.0, kx_err = 0.0, ky_err = 0.0, kx_min = INFINITY;
   for (std::size_t n = kHoverSteps; n < log.rows.size(); ++n) {
     const auto& r = log.rows[n];
-    // blade thrust over the previous kRevolution steps (all of them, fewer, early in the revolution)
-    const std::size_t first = n > kRevolution ? n - kRevolution : 0;
+    // blade thrust over the previous kRevolution steps (fewer, early in the revolution: those since the
+    // spin-up)
+    const std::size_t first = std::max(kFirstLoadsAtSpeed, n > kRevolution ? n - kRevolution : 0);
     double mean = 0.0;
     for (std::size_t m = first; m < n; ++m) mean += hist[m][4] / static_cast<double>(n - first);
     ct_err = std::max(ct_err, std::abs(r[3] - 2 * mean / scale) / r[3]);
