@@ -54,13 +54,13 @@ void write_surface_csv(const std::string& path, const std::vector<flow::SurfaceP
 }
 
 ResidualLog::ResidualLog(const std::string& path) : out_(open_csv(path)) {
-  out_ << "step,iteration,residual_l2,residual_max,dphi_max,supersonic_points\n";
+  out_ << "step,iteration,residual_l2,residual_max,dphi_max,supersonic_points,worst_i,worst_j,worst_k\n";
 }
 
 void ResidualLog::append(const std::vector<flow::IterationRecord>& records) {
   for (const auto& r : records)
     out_ << r.step << ',' << r.iteration << ',' << r.residual_l2 << ',' << r.residual_max << ',' << r.dphi_max
-         << ',' << r.supersonic_points << '\n';
+         << ',' << r.supersonic_points << ',' << r.worst_i << ',' << r.worst_j << ',' << r.worst_k << '\n';
   out_.flush();
 }
 

@@ -32,7 +32,9 @@ void write_span_loads_csv(const std::string& path, const std::vector<SpanLoad>& 
 /// surface.csv: station,r,x_over_c,surface,cp,mach (surface +1 upper, -1 lower).
 void write_surface_csv(const std::string& path, const std::vector<flow::SurfacePoint>& points);
 
-/// residual.csv, written as the solver iterates (flushed at every step, so a stopped run keeps it).
+/// residual.csv, written as the solver iterates (flushed at every step, so a stopped run keeps it):
+/// step,iteration,residual_l2,residual_max,dphi_max,supersonic_points,worst_i,worst_j,worst_k (the grid
+/// indices of the largest residual; -1 where the record has none).
 class ResidualLog {
  public:
   explicit ResidualLog(const std::string& path);

@@ -867,13 +867,13 @@ void PotentialSolver::plane_residual(int k, bool steady, RowNorms& rn) {
   if (dims_ == 3) average_cut_pair_residuals(k);
   for (int j = 0; j < g.nj; ++j) {
     double s = 0, mx = 0;
-    int sup = 0, count = 0;
+    int sup = 0, count = 0, imax = -1;
     for (int i = 0; i < g.ni; ++i) {
       const std::size_t n = g.idx(i, j, k);
       if (kind_[n] == NodeKind::Boundary) continue;
       const double rs = res_[n] / vol_geo_[kind_[n] == NodeKind::Fold ? g.idx(i, 1, k) : n];
       s += rs * rs;
-      mx = std::max(mx, std::abs(rs));
+      if (std::abs(rs) > mx || imax < 0) mx = std::abs(rs), imax = i;
       if (nu_[n] > 0) ++sup;
       ++count;
     }
@@ -882,6 +882,7 @@ void PotentialSolver::plane_residual(int k, bool steady, RowNorms& rn) {
     rn.max[row] = mx;
     rn.supersonic[row] = sup;
     rn.count[row] = count;
+    rn.imax[row] = imax;
   }
 }
 
@@ -903,15 +904,22 @@ double PotentialSolver::evaluate_residual(bool steady, IterationRecord& rec) {
   rn.max.resize(rows);
   rn.supersonic.resize(rows);
   rn.count.resize(rows);
+  rn.imax.resize(rows);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k) plane_residual(k, steady, rn);
   double s = 0, mx = 0;
   int sup = 0, count = 0;
+  std::size_t worst = rows;
   for (std::size_t l = 0; l < rows; ++l) {
     s += rn.sum[l];
-    mx = std::max(mx, rn.max[l]);
+    if (rn.imax[l] >= 0 && (worst == rows || rn.max[l] > mx)) mx = rn.max[l], worst = l;
     sup += rn.supersonic[l];
     count += rn.count[l];
+  }
+  if (worst < rows) {
+    rec.worst_i = rn.imax[worst];
+    rec.worst_j = static_cast<int>(worst % static_cast<std::size_t>(g.nj));
+    rec.worst_k = static_cast<int>(worst / static_cast<std::size_t>(g.nj));
   }
   rec.residual_l2 = std::sqrt(s / std::max(count, 1));
   rec.residual_max = mx;

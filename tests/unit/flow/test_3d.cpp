@@ -331,3 +331,26 @@ TEST(Flow3D, BladeGridStepsDoNotDependOnThreadCount) {
   GTEST_SKIP() << "built without OpenMP";
 #endif
 }
+
+// The iteration record names the node of the largest residual: a bump of Phi at one interior node of a
+// fluid at rest is felt most by its own flux balance (the sum of its face coefficients, against one of
+// them at each neighbour), on a curvilinear grid too.
+TEST(Flow3D, IterationRecordLocatesTheLargestResidual) {
+  const Grid g = stacked_grid(13, 11, 9, 0.1, 0.05);
+  SolverOptions op;
+  op.far_field = FarFieldType::Fixed;
+  op.dt = 0.1;
+  op.newton_iterations = 1;
+  PotentialSolver s(g, FrameMotion{}, op);
+  const int bi = 6, bj = 5, bk = 3;
+  s.phi()[g.idx(bi, bj, bk)] = 1e-3;
+  s.refresh();
+  std::vector<IterationRecord> history;
+  ASSERT_EQ(s.step(&history), SolveStatus::Ok);
+  ASSERT_FALSE(history.empty());
+  const IterationRecord& r = history.front();
+  EXPECT_GT(r.residual_max, 0.0);
+  EXPECT_EQ(r.worst_i, bi);
+  EXPECT_EQ(r.worst_j, bj);
+  EXPECT_EQ(r.worst_k, bk);
+}

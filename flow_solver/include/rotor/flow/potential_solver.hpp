@@ -132,6 +132,10 @@ struct IterationRecord {
   double residual_max = 0.0;
   double dphi_max = 0.0;
   int supersonic_points = 0;
+  /// Grid indices (i, j, k) of the node with the largest |J-scaled residual| (residual_max); -1 before
+  /// an evaluation. Where the norm sits matters as much as its size: on the rotor grids most of it is
+  /// the tip-slit cut pair next to the fold (docs/status.md).
+  int worst_i = -1, worst_j = -1, worst_k = -1;
 };
 
 class PotentialSolver {
@@ -213,7 +217,7 @@ class PotentialSolver {
   void apply_boundary_conditions(bool steady);
   struct RowNorms {  // per (k, j) row: sum of squares and max of the J-scaled residual, counts
     std::vector<double> sum, max;
-    std::vector<int> supersonic, count;
+    std::vector<int> supersonic, count, imax;  // imax: i of the row's largest |residual|
   };
   void row_differences(int j, int k);
   void plane_density(int k, bool steady);
