@@ -2,6 +2,9 @@
 """Plots of a rotor-flow run: spanwise loads (rotor) and surface Cp.
 
 usage: plot_flow.py RUN_DIR   (reads sections.csv, surface.csv, summary.json; writes loads.png, cp.png)
+A rotor run also gets surface_contours.png: Cp (on the local section speed) and the Mach number relative to
+the blade over the upper and lower surfaces (r against x/c, leading edge at the top), one colour scale per
+quantity for both surfaces, with the sonic line M = 1 where the surface has one.
 A forward-flight run also gets history.png from history.csv (and inflow.csv when the run had an inflow
 model): rotor thrust and the section normal force fz at the history stations against the blade azimuth
 over the forward-flight revolution, and the induced inflow ratio at a few blade stations.
@@ -64,6 +67,38 @@ def plot_cp(run, surface, title):
         ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(run, "cp.png"), dpi=120)
+
+
+def plot_surface_contours(run, surface, summary):
+    """Upper and lower surface Cp and Mach over the blade (rotor runs)."""
+    if summary["mode"] == "airfoil_2d" or len({int(p["station"]) for p in surface}) < 2:
+        return
+    import numpy as np
+
+    fig, ax = plt.subplots(2, 2, figsize=(11, 6.5), sharex=True, sharey=True)
+    quantities = (("cp", "$C_p$", "RdBu"), ("mach", "Mach (blade frame)", "viridis"))
+    for row, (key, label, cmap) in enumerate(quantities):
+        values = [p[key] for p in surface]
+        levels = np.linspace(min(values), max(values), 25)
+        if levels[0] == levels[-1]:
+            levels = np.linspace(levels[0] - 0.5e-3, levels[0] + 0.5e-3, 3)
+        for col, (side, name) in enumerate(((1, "upper"), (-1, "lower"))):
+            pts = [p for p in surface if p["surface"] == side]
+            r, x, v = ([p[k] for p in pts] for k in ("r", "x_over_c", key))
+            a = ax[row][col]
+            filled = a.tricontourf(r, x, v, levels=levels, cmap=cmap)
+            if key == "mach" and min(v) < 1.0 < max(v):
+                a.tricontour(r, x, v, levels=[1.0], colors="k", linewidths=1.2)
+            a.set_title("%s surface: %s" % (name, label))
+            if col == 1:
+                fig.colorbar(filled, ax=ax[row].tolist(), label=label)
+    ax[0][0].invert_yaxis()  # shared: the leading edge at the top
+    for a in ax[:, 0]:
+        a.set_ylabel("x/c")
+    for a in ax[1]:
+        a.set_xlabel("r [m]")
+    fig.suptitle("%s: surface Cp (local section speed) and Mach; black line M = 1" % summary["case"])
+    fig.savefig(os.path.join(run, "surface_contours.png"), dpi=120)
 
 
 def revolution_rows(rows):
@@ -234,6 +269,7 @@ def main():
         title += ", M %.3g, alpha %.3g deg, $c_l$ %.4f" % (summary["mach"], summary["alpha_deg"], summary["cl"])
     surface = read(os.path.join(run, "surface.csv"))
     plot_cp(run, surface, title)
+    plot_surface_contours(run, surface, summary)
     plot_cp_measured(run, surface, summary)
     plot_history(run, summary)
 

@@ -111,4 +111,12 @@ inline std::vector<std::vector<double>> read_csv(const std::filesystem::path& pa
   return rows;
 }
 
+/// A PNG file (signature) of more than a kilobyte: a plot that was drawn, not an empty figure.
+inline bool is_png(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return std::filesystem::exists(p) && std::filesystem::file_size(p) > 1000 && std::string(sig + 1, 3) == "PNG";
+}
+
 }  // namespace rotor::testing

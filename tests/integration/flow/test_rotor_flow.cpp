@@ -207,6 +207,10 @@ TEST(RotorFlow, NonLiftingHoverIsSymmetricAndWritesTheRotorFiles) {
   EXPECT_EQ(read_csv(run / "surface.csv").size(), 25u * 11u);
   EXPECT_EQ(check_vts(run / "volume.vts", 49, 13, 16, 4), 49u * 13u * 16u);
   EXPECT_EQ(check_vts(run / "surface.vts", 25, 11, 1, 2), 25u * 11u);
+  // scripts/plot_flow.py (rotor-flow warns and carries on without matplotlib)
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") == 0) {
+    for (const char* f : {"loads.png", "cp.png", "surface_contours.png"}) EXPECT_TRUE(is_png(run / f)) << f;
+  }
 }
 
 TEST(RotorFlow, OverridesReachTheEffectiveCase) {

@@ -31,12 +31,6 @@ std::map<std::string, double> frequencies_at(const fs::path& csv, double rpm) {
   return f;
 }
 
-bool is_png(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  char sig[8] = {};
-  in.read(sig, 8);
-  return fs::exists(p) && fs::file_size(p) > 1000 && std::string(sig + 1, 3) == "PNG";
-}
 
 }  // namespace
 
