@@ -75,6 +75,7 @@ struct SolverOptions {
   int newton_iterations = 4;  ///< sub-iterations per step
   double newton_drop = 1e-3;  ///< stop sub-iterating when ||N|| fell by this factor
   /// Anderson acceleration depth of the sub-iterations (0: plain AF sub-iterations), see anderson.hpp.
+  /// The last sub-iteration of a step is not mixed, so two sub-iterations are plain AF sweeps.
   int anderson_depth = 8;
   StepMethod step_method = StepMethod::Newton;
   /// Keep the convective terms of the time-linearised density in the AF factors: 2 dt U_k delta_k in
