@@ -310,8 +310,8 @@ TEST(CaradonnaTungHover, DISABLED_Transonic2500RpmWithInflowMatchesPressures) {
 // AF factors carried the full 2 dt U delta of the time linearisation, the shocks closing the mid-span
 // leading-edge supersonic bubbles began to oscillate after ~2500 steps at 2 sub-iterations (963 N, ||N||
 // 0.45 at step 4000); before the far field convected along the boundary, the thrust crept and the
-// residual grew from step ~1800. With 3 sub-iterations ||N|| still creeps (0.0029 at step 2000, 0.039 at
-// 4000; the thrust within 0.3 %): at the tip-slit pair next to the fold outboard of the tip and, growing,
+// residual grew from step ~1800. With 3 sub-iterations ||N|| still creeps (0.0031 at step 2000, 0.0092 at
+// 4000; the thrust within 0.02 %): at the tip-slit pair next to the fold outboard of the tip and, growing,
 // on the row next to the outer C boundary ahead of the blade (docs/status.md).
 TEST(CaradonnaTungHover, Transonic2500RpmStaysSettledWhenMarchedOn) {
   std::string text = read_text(kSource / "cases/caradonna_tung_8deg_2500rpm.pbtxt");
