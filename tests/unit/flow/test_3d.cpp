@@ -34,6 +34,15 @@ void set_linear_boundary(PotentialSolver& s) {
   s.refresh();
 }
 
+// Time steps of dt 0.1 with the far field held (no body in the stacked grids).
+SolverOptions fixed_boundary_steps(int subiterations) {
+  SolverOptions op;
+  op.far_field = FarFieldType::Fixed;
+  op.dt = 0.1;
+  op.newton_iterations = subiterations;
+  return op;
+}
+
 SolverOptions pseudo_time_options() {
   SolverOptions op;
   op.far_field = FarFieldType::Fixed;
@@ -48,10 +57,7 @@ SolverOptions pseudo_time_options() {
 
 TEST(Flow3D, NullRotatingTranslatingCurvilinearGridKeepsPhiZero) {
   const Grid g = stacked_grid(13, 11, 9, 0.1, 0.05);
-  SolverOptions op;
-  op.far_field = FarFieldType::Fixed;
-  op.dt = 0.1;
-  op.newton_iterations = 3;
+  const SolverOptions op = fixed_boundary_steps(3);
   FrameMotion fr;
   fr.omega = 0.2;  // V_f = Omega z x r: varies over the whole 3-D grid
   fr.hub_velocity = Vec3{0.05, 0.3, -0.02};
@@ -337,11 +343,7 @@ TEST(Flow3D, BladeGridStepsDoNotDependOnThreadCount) {
 // them at each neighbour), on a curvilinear grid too.
 TEST(Flow3D, IterationRecordLocatesTheLargestResidual) {
   const Grid g = stacked_grid(13, 11, 9, 0.1, 0.05);
-  SolverOptions op;
-  op.far_field = FarFieldType::Fixed;
-  op.dt = 0.1;
-  op.newton_iterations = 1;
-  PotentialSolver s(g, FrameMotion{}, op);
+  PotentialSolver s(g, FrameMotion{}, fixed_boundary_steps(1));
   const int bi = 6, bj = 5, bk = 3;
   s.phi()[g.idx(bi, bj, bk)] = 1e-3;
   s.refresh();
