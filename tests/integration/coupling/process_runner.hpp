@@ -116,7 +116,8 @@ inline bool is_png(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   char sig[8] = {};
   in.read(sig, 8);
-  return std::filesystem::exists(p) && std::filesystem::file_size(p) > 1000 && std::string(sig + 1, 3) == "PNG";
+  return std::filesystem::exists(p) && std::filesystem::file_size(p) > 1000 &&
+         std::string(sig + 1, 3) == "PNG";
 }
 
 }  // namespace rotor::testing

@@ -31,7 +31,6 @@ std::map<std::string, double> frequencies_at(const fs::path& csv, double rpm) {
   return f;
 }
 
-
 }  // namespace
 
 TEST(RotorModes, WritesFrequenciesComparisonAndFanDiagram) {

@@ -67,10 +67,10 @@ TEST(RotorInflow, DreesMeanHoldsOnlyStepsAtFullSpeed) {
   };
   drive(0.1, false);
   drive(0.2, false);
-  EXPECT_NEAR(drive(0.3, false), 2 * 0.3, 1e-12);  // in the spin-up only the latest step
+  EXPECT_NEAR(drive(0.3, false), 2 * 0.3, 1e-12);             // in the spin-up only the latest step
   EXPECT_NEAR(drive(1.0, true), 2 * (0.3 + 1.0) / 2, 1e-12);  // the last spin-up step, then full speed
   drive(1.0, true);
   drive(1.0, true);
   EXPECT_NEAR(drive(1.0, true), 2 * 1.0, 1e-12);  // a revolution (4 steps) at full speed
-  EXPECT_GT(inflow.harmonics().l0, 0.0);           // hover momentum inflow from that thrust
+  EXPECT_GT(inflow.harmonics().l0, 0.0);          // hover momentum inflow from that thrust
 }

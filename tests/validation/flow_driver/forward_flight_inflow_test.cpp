@@ -83,13 +83,13 @@ FlowRun planar_wake_run() {
 }  // namespace
 
 // Drees: C_T is the rotor's mean over the last revolution of steps before the step (N_b x the blade
-// thrust of history.csv; over all steps since the end of the spin-up when fewer), lambda0 Glauert's momentum inflow for it, kx =
-// 4/3 (1 - cos chi - 1.8 mu^2) / sin chi and ky = -2 mu at chi = atan(mu / lambda0) (untilted shaft, mu_z =
-// 0). Asserted against those equations at every step of the revolution (1e-8 relative: the CSV keeps 10
-// digits), the applied station values against l0 + l1s x sin psi + l1c x cos psi, kx > 0 so that the downwash
-// at the rear (psi = 0) exceeds that at the front (psi = 180 deg) at the outer stations, and the
-// revolution-average thrust below the planar-wake-only run's (the inflow removes the lift excess of the
-// planar wake).
+// thrust of history.csv; over all steps since the end of the spin-up when fewer), lambda0 Glauert's momentum
+// inflow for it, kx = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi and ky = -2 mu at chi = atan(mu / lambda0)
+// (untilted shaft, mu_z = 0). Asserted against those equations at every step of the revolution (1e-8
+// relative: the CSV keeps 10 digits), the applied station values against l0 + l1s x sin psi + l1c x cos psi,
+// kx > 0 so that the downwash at the rear (psi = 0) exceeds that at the front (psi = 180 deg) at the outer
+// stations, and the revolution-average thrust below the planar-wake-only run's (the inflow removes the lift
+// excess of the planar wake).
 TEST(ForwardFlightInflow, DreesInflowLoadsTheRearOfTheDiscAndLowersTheThrust) {
   const FlowRun off = planar_wake_run();
   const FlowRun on = run_flow("ffi-drees", kCase, {"--collective-deg", "8", "--inflow", "on"});

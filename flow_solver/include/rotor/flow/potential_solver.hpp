@@ -332,8 +332,9 @@ class PotentialSolver {
   // per node: not solved (boundary, ghost), solved interior, solved j = 0 wall / cut node, tip-slit fold
   enum class NodeKind : std::uint8_t { Boundary, Solved, Wall, Cut, Fold };
   std::vector<NodeKind, StaggeredAllocator<NodeKind>> kind_;
-  NodeArray sweep_scale_;   // dtau^2 a^2 / (rho vol) of the current factor_and_solve
-  double convection_scale_ = 0.0;  // the factors' dtau U multiplier (SolverOptions::af_convection)
+  NodeArray sweep_scale_;  // dtau^2 a^2 / (rho vol) of the current factor_and_solve
+  // the factors' dtau U multiplier, set by factor_and_solve (SolverOptions::af_convection)
+  double convection_scale_ = 0.0;
   NodeArray fa_, fb_, fc_;  // factor rows of the current sweep direction, per node
   NodeArray step_x_;        // step(): the sub-iterate before the update (Anderson)
   AndersonMixer aa_{0};
