@@ -59,8 +59,8 @@ void normal_equations(const std::deque<NodeArray>& df, const NodeArray& f, std::
 
 }  // namespace
 
-void AndersonMixer::mix(const NodeArray& x, NodeArray& g) {
-  if (depth_ == 0) return;
+bool AndersonMixer::mix(const NodeArray& x, NodeArray& g) {
+  if (depth_ == 0) return false;
   const std::size_t n = x.size();
   NodeArray& f = f_;
   f.resize(n);
@@ -100,7 +100,7 @@ void AndersonMixer::mix(const NodeArray& x, NodeArray& g) {
   }
   have_prev_ = true;
   const int m = static_cast<int>(df_.size());
-  if (m == 0) return;
+  if (m == 0) return false;
   Eigen::MatrixXd A;
   Eigen::VectorXd rhs;
   normal_equations(df_, f, partial_, A, rhs);
@@ -108,17 +108,18 @@ void AndersonMixer::mix(const NodeArray& x, NodeArray& g) {
   for (int p = 0; p < m; ++p) tr += A(p, p);
   if (!(tr > 0) || !std::isfinite(tr)) {
     reset();
-    return;
+    return false;
   }
   for (int p = 0; p < m; ++p) A(p, p) += 1e-12 * tr;
   const Eigen::VectorXd gam = A.ldlt().solve(rhs);
   if (!gam.allFinite()) {
     reset();
-    return;
+    return false;
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     for (int p = 0; p < m; ++p) g[i] -= gam(p) * dg_[p][i];
+  return true;
 }
 
 }  // namespace rotor::flow

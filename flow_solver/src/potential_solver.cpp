@@ -1479,10 +1479,7 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     // The step ends on a plain sweep: a mixed iterate is an extrapolation that only a further sweep
     // checks. (Mixing the last of two sub-iterations amplified the 35/rev circulation mode of the tiny
     // forward case at 0.6 deg: periodicity 0.24 against 0.08 unmixed.)
-    if (aa.depth() > 0 && p + 1 < opt_.newton_iterations) {
-      aa.mix(x, phi_);
-      project(false, kutta);
-    }
+    if (p + 1 < opt_.newton_iterations && aa.mix(x, phi_)) project(false, kutta);
   }
   if (status == SolveStatus::Ok && !use_newton) {
     const bool held = opt_.kutta_update == KuttaUpdate::OncePerStep;

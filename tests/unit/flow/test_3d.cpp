@@ -356,3 +356,43 @@ TEST(Flow3D, IterationRecordLocatesTheLargestResidual) {
   EXPECT_EQ(r.worst_j, bj);
   EXPECT_EQ(r.worst_k, bk);
 }
+
+// A step ends on a plain AF sweep: Anderson mixes the earlier sub-iterations only, so with two
+// sub-iterations (the rotor-flow default) the steps are those without acceleration, to the bit. (Mixing
+// the last one amplified a circulation mode of the lifting forward case at 0.6 deg steps.)
+TEST(Flow3D, LastSubIterationIsNotAndersonMixed) {
+  const Grid g = small_blade_grid(8.0);
+  FrameMotion fr;
+  fr.omega = 0.439 / 6.0;
+  SolverOptions op = hover_options();
+  op.newton_iterations = 2;
+  op.newton_drop = 0.0;  // both sub-iterations in every step
+  ASSERT_GT(op.anderson_depth, 0);
+  PotentialSolver mixed(g, fr, op);
+  op.anderson_depth = 0;
+  PotentialSolver plain(g, fr, op);
+  for (int n = 0; n < 8; ++n) {
+    ASSERT_EQ(mixed.step(), SolveStatus::Ok) << "step " << n;
+    ASSERT_EQ(plain.step(), SolveStatus::Ok) << "step " << n;
+  }
+  double diff = 0.0, size = 0.0;
+  for (std::size_t m = 0; m < g.size(); ++m) {
+    diff = std::max(diff, std::abs(mixed.phi()[m] - plain.phi()[m]));
+    size = std::max(size, std::abs(plain.phi()[m]));
+  }
+  EXPECT_GT(size, 0.0);
+  EXPECT_EQ(diff, 0.0);
+  // with three, the second is mixed: the steps differ
+  op.newton_iterations = 3;
+  PotentialSolver plain3(g, fr, op);
+  op.anderson_depth = 8;
+  PotentialSolver mixed3(g, fr, op);
+  for (int n = 0; n < 3; ++n) {
+    ASSERT_EQ(mixed3.step(), SolveStatus::Ok);
+    ASSERT_EQ(plain3.step(), SolveStatus::Ok);
+  }
+  double diff3 = 0.0;
+  for (std::size_t m = 0; m < g.size(); ++m)
+    diff3 = std::max(diff3, std::abs(mixed3.phi()[m] - plain3.phi()[m]));
+  EXPECT_GT(diff3, 0.0);
+}

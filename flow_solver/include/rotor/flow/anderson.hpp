@@ -22,8 +22,9 @@ class AndersonMixer {
   int depth() const { return depth_; }
   /// Forgets the history (the difference vectors are kept for reuse: no reallocation per solve).
   void reset();
-  /// x: current iterate, g: G(x) on input, next iterate on output (same size as x).
-  void mix(const NodeArray& x, NodeArray& g);
+  /// x: current iterate, g: G(x) on input, next iterate on output (same size as x). False when g is
+  /// left as it came (no history yet, depth 0, or a degenerate history that was reset).
+  bool mix(const NodeArray& x, NodeArray& g);
 
  private:
   int depth_;
