@@ -160,13 +160,20 @@ TEST(Flow3D, AfPseudoTimeOnParallelPlanesNeedsFactorsWithoutConvection) {
 
 namespace {
 Grid hover_grid() { return small_blade_grid(0.0); }
-SolverOptions hover_options() {
+SolverOptions hover_options(int subiterations = 4) {
   SolverOptions op;
   op.far_field = FarFieldType::Characteristic;
   op.step_method = StepMethod::AF;
   op.dt = 0.05;
-  op.newton_iterations = 4;
+  op.newton_iterations = subiterations;
   return op;
+}
+
+// The Caradonna-Tung 1250 rpm tip Mach number (0.439) on the small AR-6 blade grid (tip at 6 chords).
+FrameMotion lifting_hover_frame() {
+  FrameMotion fr;
+  fr.omega = 0.439 / 6.0;
+  return fr;
 }
 }  // namespace
 
@@ -211,11 +218,7 @@ TEST(Flow3D, LiftingHoverSubIterationsConverge) {
   // one equation (mean of the two storage nodes' balances) and the tip-slit fold its own flux balance,
   // they stalled at ~0.25 of the initial residual (tip-station wake and slit leading edge).
   const Grid g = small_blade_grid(8.0);
-  FrameMotion fr;
-  fr.omega = 0.439 / 6.0;
-  SolverOptions op = hover_options();
-  op.newton_iterations = 3;
-  PotentialSolver s(g, fr, op);
+  PotentialSolver s(g, lifting_hover_frame(), hover_options(3));
   for (int n = 0; n < 100; ++n) ASSERT_NE(s.step(), SolveStatus::Diverged) << "step " << n;
   s.options().newton_iterations = 48;
   s.options().newton_drop = 1e-12;
@@ -362,10 +365,8 @@ TEST(Flow3D, IterationRecordLocatesTheLargestResidual) {
 // the last one amplified a circulation mode of the lifting forward case at 0.6 deg steps.)
 TEST(Flow3D, LastSubIterationIsNotAndersonMixed) {
   const Grid g = small_blade_grid(8.0);
-  FrameMotion fr;
-  fr.omega = 0.439 / 6.0;
-  SolverOptions op = hover_options();
-  op.newton_iterations = 2;
+  const FrameMotion fr = lifting_hover_frame();
+  SolverOptions op = hover_options(2);
   op.newton_drop = 0.0;  // both sub-iterations in every step
   ASSERT_GT(op.anderson_depth, 0);
   PotentialSolver mixed(g, fr, op);
