@@ -13,7 +13,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "app_common.hpp"
@@ -37,23 +39,37 @@ double integrate(const std::vector<double>& r, const std::vector<double>& f) {
   return s;
 }
 
-// The coordinator's own checkpoint: the periodicity check's last revolution, so that a restarted run
-// judges (and may stop at) the periodic state exactly as the uninterrupted run. Hexadecimal floats: exact.
+// The coordinator's own checkpoint (coupling::CoordinatorState): the periodicity check's last revolution,
+// so that a restarted run judges (and may stop at) the periodic state exactly as the uninterrupted run,
+// and a trimmed run's trim state. Hexadecimal floats: exact.
 std::string periodicity_file(const std::string& dir, std::int64_t step) {
   return dir + "/checkpoints/coordinator_step" + std::to_string(step) + ".csv";
+}
+
+std::string trim_file(const std::string& dir, std::int64_t step) {
+  return dir + "/checkpoints/coordinator_step" + std::to_string(step) + "_trim.csv";
+}
+
+void write_row(std::ostream& out, const std::vector<double>& row) {
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    char v[40];
+    std::snprintf(v, sizeof v, "%a", row[c]);
+    out << (c ? "," : "") << v;
+  }
+  out << '\n';
+}
+
+std::vector<double> read_row(const std::string& line) {
+  std::vector<double> row;
+  std::stringstream cells(line);
+  for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+  return row;
 }
 
 void save_periodicity(const std::string& path, const std::vector<std::vector<double>>& rows) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream out(path);
-  for (const auto& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      char v[40];
-      std::snprintf(v, sizeof v, "%a", row[c]);
-      out << (c ? "," : "") << v;
-    }
-    out << '\n';
-  }
+  for (const auto& row : rows) write_row(out, row);
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
@@ -61,13 +77,61 @@ void save_periodicity(const std::string& path, const std::vector<std::vector<dou
 std::vector<std::vector<double>> load_periodicity(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::vector<double>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
-    rows.push_back(std::move(row));
-  }
+  for (std::string line; std::getline(in, line);) rows.push_back(read_row(line));
   return rows;
+}
+
+// One named row per line ("name,v,v,..."; a name alone for an empty row).
+const char* const kTrimRows[] = {"from", "to",          "psi_change", "trimmed_waited", "psi", "thrust",
+                                 "flap", "flap_before", "law"};
+
+void save_trim(const std::string& path, const coupling::TrimState& t) {
+  std::ofstream out(path);
+  const std::vector<double> rows[] = {{t.from.theta0, t.from.theta1c, t.from.theta1s},
+                                      {t.to.theta0, t.to.theta1c, t.to.theta1s},
+                                      {t.psi_change},
+                                      {t.trimmed ? 1.0 : 0.0, static_cast<double>(t.waited)},
+                                      t.psi,
+                                      t.thrust,
+                                      t.flap,
+                                      t.flap_before,
+                                      t.law};
+  for (std::size_t i = 0; i < std::size(rows); ++i) {
+    out << kTrimRows[i] << (rows[i].empty() ? "" : ",");
+    write_row(out, rows[i]);
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+/// Empty when the file is missing.
+/// @throws std::runtime_error naming the file when it is not a trim checkpoint.
+std::optional<coupling::TrimState> load_trim(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  std::map<std::string, std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    const auto comma = line.find(',');
+    rows[line.substr(0, comma)] =
+        comma == std::string::npos ? std::vector<double>{} : read_row(line.substr(comma + 1));
+  }
+  const auto row = [&](const char* name, std::size_t size) {
+    const auto it = rows.find(name);
+    if (it == rows.end() || (size > 0 && it->second.size() != size))
+      throw std::runtime_error(path + ": no row '" + name + "'" +
+                               (size > 0 ? " of " + std::to_string(size) + " values" : "") +
+                               " (not a trim checkpoint of this version)");
+    return it->second;
+  };
+  coupling::TrimState t;
+  const auto from = row("from", 3), to = row("to", 3), state = row("trimmed_waited", 2);
+  t.from = {from[0], from[1], from[2]};
+  t.to = {to[0], to[1], to[2]};
+  t.psi_change = row("psi_change", 1)[0];
+  t.trimmed = state[0] != 0.0;
+  t.waited = static_cast<int>(state[1]);
+  t.psi = row("psi", 0), t.thrust = row("thrust", 0), t.flap = row("flap", 0);
+  t.flap_before = row("flap_before", 0), t.law = row("law", 0);
+  return t;
 }
 
 class Recorder : public coupling::CoordinatorObserver {
@@ -164,9 +228,10 @@ class Recorder : public coupling::CoordinatorObserver {
 
   // The record rotor-run --restart resumes from: a participant's checkpoint lives where it keeps it
   // (another machine, say); that every participant confirmed it is known here.
-  void on_checkpoint(std::int64_t step, const std::vector<std::vector<double>>& last_revolution) override {
+  void on_checkpoint(std::int64_t step, const coupling::CoordinatorState& state) override {
     flush();
-    save_periodicity(periodicity_file(dir_, step), last_revolution);
+    save_periodicity(periodicity_file(dir_, step), state.last_revolution);
+    if (state.trim) save_trim(trim_file(dir_, step), *state.trim);
     checkpoints_ << step << '\n' << std::flush;
   }
 
@@ -219,10 +284,18 @@ int run(const app::Args& args) {
   app::attach_trim(settings, *c);
   if (args.has("--restart-step")) {
     settings.restart_step = std::stoll(args.get("--restart-step"));
-    settings.restart_periodicity = load_periodicity(periodicity_file(out, settings.restart_step));
-    if (settings.restart_periodicity.empty())
+    auto& state = settings.restart_state;
+    state.last_revolution = load_periodicity(periodicity_file(out, settings.restart_step));
+    if (state.last_revolution.empty())
       std::cerr << "coordinator: no " << periodicity_file(out, settings.restart_step)
                 << ": the periodicity check starts afresh\n";
+    state.trim = load_trim(trim_file(out, settings.restart_step));
+    if (settings.trim && !state.trim) {
+      std::cerr << "rotor-coordinator: restart of a trimmed run (operating.trim) from step "
+                << settings.restart_step << ": no " << trim_file(out, settings.restart_step)
+                << " (checkpoints of an older version, or of a run without trim); start the run afresh\n";
+      return 2;
+    }
   }
   const auto& interrupted = app::install_interrupt_handler();
   coupling::DdsOptions dds;

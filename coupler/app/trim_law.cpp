@@ -43,7 +43,36 @@ class MomentTrimLaw : public coupling::TrimLaw {
     return u;
   }
 
+  // The controller's state, flattened: sensitivity (9, row by row), controls, start, error, base (3
+  // each), measured columns, converged, updates.
+  [[nodiscard]] std::vector<double> save() const override {
+    const flow::TrimController::State s = controller_.state();
+    std::vector<double> v;
+    for (const auto& row : s.sensitivity) v.insert(v.end(), row.begin(), row.end());
+    for (const auto& c : {s.controls, s.start}) v.insert(v.end(), {c.theta0, c.theta1c, c.theta1s});
+    for (const auto& l : {s.error, s.base}) v.insert(v.end(), {l.thrust, l.flap_1c, l.flap_1s});
+    v.insert(v.end(), {double(s.measured), s.converged ? 1.0 : 0.0, double(s.updates)});
+    return v;
+  }
+
+  void restore(const std::vector<double>& v) override {
+    if (v.size() != kStateSize)
+      throw std::invalid_argument("trim law state: " + std::to_string(v.size()) + " values, not " +
+                                  std::to_string(kStateSize) + " (a checkpoint of another version)");
+    flow::TrimController::State s;
+    auto at = v.begin();
+    for (auto& row : s.sensitivity)
+      for (double& e : row) e = *at++;
+    for (auto* c : {&s.controls, &s.start}) c->theta0 = *at++, c->theta1c = *at++, c->theta1s = *at++;
+    for (auto* l : {&s.error, &s.base}) l->thrust = *at++, l->flap_1c = *at++, l->flap_1s = *at++;
+    s.measured = static_cast<int>(at[0]);
+    s.converged = at[1] != 0.0;
+    s.updates = static_cast<int>(at[2]);
+    controller_.restore(s);
+  }
+
  private:
+  static constexpr std::size_t kStateSize = 9 + 4 * 3 + 3;
   flow::TrimLoads target_;
   flow::TrimController controller_;
   int blades_;

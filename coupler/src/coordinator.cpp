@@ -103,13 +103,33 @@ Coordinator::Coordinator(Transport& transport, CouplingSettings settings, Coordi
     throw std::invalid_argument("restart from step " + std::to_string(s_.restart_step) +
                                 ": the run has only " + std::to_string(s_.total_steps) +
                                 " steps; raise coupling.revolutions to go on");
-  if (!s_.restart_periodicity.empty())
-    PeriodicityMonitor(s_.steps_per_revolution).resume(s_.restart_periodicity);  // throws if it does not fit
-  if (s_.trim && s_.restart_step > 0)
-    throw std::invalid_argument(
-        "a restart of a trimmed run (operating.trim) is not supported yet: its checkpoints "
-        "do not hold the trim's controls; start the run afresh");
+  const auto& last = s_.restart_state.last_revolution;
+  if (!last.empty()) PeriodicityMonitor(s_.steps_per_revolution).resume(last);  // throws if it does not fit
   from_ = to_ = step_controls_ = s_.start_controls;
+  if (s_.trim && s_.restart_step > 0) {
+    if (!s_.restart_state.trim)
+      throw std::invalid_argument(
+          "restart of a trimmed run (operating.trim) from step " + std::to_string(s_.restart_step) +
+          ": the coordinator's checkpoint holds no trim state (a run of an older version, or not trimmed); "
+          "start the run afresh");
+    restore_trim(*s_.restart_state.trim);
+  }
+}
+
+TrimState Coordinator::trim_state() const {
+  return {from_,     to_,          psi_change_, trimmed_,          trim_waited_,
+          trim_psi_, trim_thrust_, trim_flap_,  trim_flap_before_, s_.trim->save()};
+}
+
+void Coordinator::restore_trim(const TrimState& t) {
+  const std::size_t n = t.psi.size();
+  if (t.thrust.size() != n || t.flap.size() != n || n >= static_cast<std::size_t>(s_.steps_per_revolution) ||
+      (!t.flap_before.empty() && t.flap_before.size() != static_cast<std::size_t>(s_.steps_per_revolution)))
+    throw std::invalid_argument("trim checkpoint: its revolution record does not fit " +
+                                std::to_string(s_.steps_per_revolution) + " steps per revolution");
+  from_ = t.from, to_ = t.to, psi_change_ = t.psi_change, trimmed_ = t.trimmed, trim_waited_ = t.waited;
+  trim_psi_ = t.psi, trim_thrust_ = t.thrust, trim_flap_ = t.flap, trim_flap_before_ = t.flap_before;
+  s_.trim->restore(t.law);
 }
 
 void Coordinator::fail(const std::string& who, std::int64_t n, int k, const std::string& why) {
@@ -374,7 +394,10 @@ void Coordinator::checkpoint(std::int64_t n, const PeriodicityMonitor& periodici
     await_done(name, n, 0, Action::kCheckpoint);
   }
   if (observer_) observer_->on_message("checkpoint at step " + std::to_string(n));
-  if (observer_) observer_->on_checkpoint(n, periodicity.last_revolution());
+  if (!observer_) return;
+  CoordinatorState state{periodicity.last_revolution(), std::nullopt};
+  if (s_.trim) state.trim = trim_state();
+  observer_->on_checkpoint(n, state);
 }
 
 void Coordinator::stop_all(const std::string& reason) {
@@ -395,7 +418,8 @@ RunOutcome Coordinator::run(const std::atomic<bool>* interrupt) {
     const std::int64_t first = std::max<std::int64_t>(s_.restart_step, 0);
     if (first > 0) x = restore(first);
     PeriodicityMonitor periodicity(s_.steps_per_revolution);
-    if (first > 0 && !s_.restart_periodicity.empty()) periodicity.resume(s_.restart_periodicity);
+    if (first > 0 && !s_.restart_state.last_revolution.empty())
+      periodicity.resume(s_.restart_state.last_revolution);
     for (std::int64_t n = first; n < s_.total_steps; ++n) {
       if (s_.checkpoint_revolutions > 0 && n > first &&
           n % (s_.steps_per_revolution * s_.checkpoint_revolutions) == 0)

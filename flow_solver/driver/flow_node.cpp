@@ -125,6 +125,7 @@ void save_state(const FlowNodeState& s, config::Checkpoint& cp) {
   put_stations(cp, "applied", s.run.applied);
   put_stations(cp, "applied_previous", s.run.applied_previous);
   put(cp, "march", s.run.march);
+  put(cp, "controls", s.run.controls);
   put_stations(cp, "motion_start", s.motion_start);
   put(cp, "stations", s.stations);
 }
@@ -158,6 +159,7 @@ FlowNodeState load_state(const config::Checkpoint& cp) {
   s.run.applied = get_stations(cp, "applied");
   s.run.applied_previous = get_stations(cp, "applied_previous");
   s.run.march = get(cp, "march");
+  s.run.controls = get(cp, "controls");
   s.motion_start = get_stations(cp, "motion_start");
   s.stations = get(cp, "stations");
   return s;

@@ -398,6 +398,22 @@ class MotionSchedule {
   }
   /// Its rate per unit nd time (empty for a rigid blade).
   const std::vector<flow::ElasticStation>& elastic_rate() const { return rate_; }
+  /// The control schedule as numbers (RotorRun::CouplingState::controls): from, to (3 each), the
+  /// change's azimuth, its ramp, whether the controls left the case's.
+  std::vector<double> control_state() const {
+    return {from_.theta0, from_.theta1c, from_.theta1s, to_.theta0,          to_.theta1c,
+            to_.theta1s,  psi_change_,   ramp_rad_,     changed_ ? 1.0 : 0.0};
+  }
+  /// @throws std::invalid_argument when c is not a control_state().
+  void set_control_state(const std::vector<double>& c) {
+    if (c.size() != 9) throw std::invalid_argument("control schedule: 9 values expected");
+    from_ = {c[0], c[1], c[2]};
+    to_ = {c[3], c[4], c[5]};
+    psi_change_ = c[6];
+    ramp_rad_ = c[7];
+    changed_ = c[8] != 0.0;
+    if (changed_) steady_ = at_rest_ = false;
+  }
 
  private:
   // The case's once-per-revolution motion has its rate in closed form (the azimuth advancing at the
@@ -715,13 +731,15 @@ std::vector<SpanLoad> RotorRun::loads_at(std::span<const double> r) const {
 }
 
 RotorRun::CouplingState RotorRun::coupling_state() const {
-  return {s_->o.solver->state(), s_->motion.elastic(), s_->motion.elastic_previous(),
-          s_->m.save_state(),    s_->o.steps,          s_->m.log_sizes()};
+  return {s_->o.solver->state(), s_->motion.elastic(),       s_->motion.elastic_previous(),
+          s_->m.save_state(),    s_->motion.control_state(), s_->o.steps,
+          s_->m.log_sizes()};
 }
 
 void RotorRun::restore(const CouplingState& c) {
   s_->o.solver->restore(c.solver);
   s_->motion.set_applied(c.applied, c.applied_previous);
+  s_->motion.set_control_state(c.controls);
   s_->m.load_state(c.march);
   s_->m.rewind_logs(c.log_sizes);
   s_->o.steps = c.steps;

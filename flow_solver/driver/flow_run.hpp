@@ -146,6 +146,8 @@ class RotorRun {
     flow::SolverState solver;
     std::vector<flow::ElasticStation> applied, applied_previous;  ///< last and the one before
     std::vector<double> march;  ///< loads record, last step's loads, inflow model state
+    /// The pitch controls' schedule (command_controls): a trimmed run's controls, ramping or steady.
+    std::vector<double> controls;
     int steps = 0;
     /// Sizes of this run's residual.csv, history.csv, inflow.csv: a restore cuts them back, so a repeated
     /// step leaves its last repeat's rows only. Empty (a state read from a checkpoint): files left alone.

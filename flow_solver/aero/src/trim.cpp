@@ -146,4 +146,29 @@ bool TrimController::update(const TrimLoads& measured) {
   return false;
 }
 
+TrimController::State TrimController::state() const {
+  return {j_, c_, start_, error_, base_, measured_, converged_, updates_};
+}
+
+void TrimController::restore(const State& s) {
+  if (s.measured < 0 || s.measured > 3 || s.updates < 0 || s.updates < s.measured)
+    throw std::invalid_argument("trim state: " + std::to_string(s.measured) + " measured columns after " +
+                                std::to_string(s.updates) + " updates is not a state of this trim");
+  // The steps use the state's sensitivity once it is in use: the model's, or a completed measurement;
+  // a measurement that came out singular left the model's inverse in use, as it does here.
+  std::array<std::array<double, 3>, 3> inv = inverse_;
+  const bool measured = s_.measure_sensitivity && s.measured == 3;
+  if ((measured || !s_.measure_sensitivity) && !invert(s.sensitivity, inv) && !measured)
+    throw std::invalid_argument("trim state: its sensitivity is singular");
+  j_ = s.sensitivity;
+  inverse_ = inv;
+  c_ = s.controls;
+  start_ = s.start;
+  error_ = s.error;
+  base_ = s.base;
+  measured_ = s.measured;
+  converged_ = s.converged;
+  updates_ = s.updates;
+}
+
 }  // namespace rotor::flow

@@ -2,14 +2,19 @@
 // FE blade and the blade-element participant as three processes over DDS
 // (cases/mr1_forward_trim_blade_element.pbtxt). The trim measures the coupled rotor's sensitivity, then
 // moves collective and cyclic until the rotor thrust reaches C_T 0.0045 and the blade's first-harmonic root
-// flap moments vanish; the untrimmed blade flaps once per revolution, the trimmed one hardly.
+// flap moments vanish; the untrimmed blade flaps once per revolution, the trimmed one hardly. Restarted
+// mid-trim from a checkpoint, the run ends as the uninterrupted one.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "../coupling/process_runner.hpp"
 
 using namespace rotor::testing;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -60,4 +65,25 @@ TEST(BladeElementTrim, CoupledForwardFlightReachesTheThrustWithoutOnceARevolutio
   EXPECT_LT(first_harmonic(h, tail, 10), 0.2 * first_harmonic(h, kSteps, 10));
   // the commanded controls are continuous (ramped): no step moves the collective by more than 0.2 deg
   for (std::size_t i = 1; i < h.size(); ++i) EXPECT_LT(std::abs(h[i][22] - h[i - 1][22]), 0.2) << "row " << i;
+
+  // Restarted from its checkpoint of revolution 10 (the trim measuring the sensitivity has made its
+  // Newton steps, not yet trimmed), the run goes on as the uninterrupted one: the same history to the bit.
+  const auto restarted = dir / "restarted";
+  fs::copy(dir / "run", restarted, fs::copy_options::recursive);
+  std::ofstream(restarted / "checkpoints.csv") << "step\n900\n1800\n";
+  auto q =
+      start({bin("rotor-run"), std::string(ROTOR_SOURCE_DIR) + "/cases/mr1_forward_trim_blade_element.pbtxt",
+             "--out", restarted.string(), "--no-plot", "--restart"},
+            (dir / "restarted.log").string());
+  ASSERT_TRUE(q.wait(std::chrono::seconds(150)));
+  ASSERT_EQ(q.exit_code(), 0) << q.stderr_text();
+  EXPECT_NE(q.stderr_text().find("restarting from the checkpoints of step 1800"), std::string::npos)
+      << q.stderr_text();
+  ASSERT_LT(1800u, h.size());
+  EXPECT_EQ(h[1799][25], 0.0) << "revolution 10 is not trimmed yet";
+  const auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(text(restarted / "history.csv"), text(dir / "run/history.csv"));
 }

@@ -19,10 +19,8 @@ struct Recorder : CoordinatorObserver {
   std::vector<CouplingDiagnostics> iterations;
   void on_step(const StepRecord& r) override { steps.push_back(r); }
   void on_iteration(const CouplingDiagnostics& d) override { iterations.push_back(d); }
-  std::map<std::int64_t, std::vector<std::vector<double>>> periodicity;  ///< at each checkpoint
-  void on_checkpoint(std::int64_t step, const std::vector<std::vector<double>>& last) override {
-    periodicity[step] = last;
-  }
+  std::map<std::int64_t, CoordinatorState> checkpoints;  ///< the coordinator's state at each checkpoint
+  void on_checkpoint(std::int64_t step, const CoordinatorState& state) override { checkpoints[step] = state; }
 };
 
 struct CoupledProblem {

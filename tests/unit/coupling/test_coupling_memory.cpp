@@ -16,6 +16,62 @@ TransportFactory memory_factory(const std::string& run) {
   auto bus = std::make_shared<MemoryBus>();
   return [bus, run](Subscriptions s) { return std::make_unique<MemoryTransport>(bus, run, s); };
 }
+
+// Runs a problem over the memory transport with participants that keep their checkpoints in memory
+// (store), as rotor-run would over DDS with checkpoint files; a restart resumes from them and from the
+// coordinator's own checkpoint of the first run.
+struct CheckpointedRuns {
+  std::map<std::string, std::map<std::int64_t, BladeMotion>> store;
+  std::mutex m;
+  std::vector<std::int64_t> saved;
+  std::map<std::int64_t, CoordinatorState> coordinator;  // the coordinator's checkpoints
+
+  NodeHooks hooks_of(const std::string& who) {
+    NodeHooks h;
+    h.save_checkpoint = [this, who](std::int64_t step, const BladeMotion& s) {
+      std::lock_guard lock(m);
+      store[who][step] = s;
+      saved.push_back(step);
+    };
+    h.restore_checkpoint = [this, who](std::int64_t step) {
+      std::lock_guard lock(m);
+      return store.at(who).at(step);
+    };
+    return h;
+  }
+
+  /// make_trim: a fresh trim law for each run (null: untrimmed).
+  std::vector<StepRecord> run(const CoupledProblem& p, const std::string& id, std::int64_t restart_step,
+                              const std::function<std::shared_ptr<TrimLaw>()>& make_trim = {}) {
+    auto bus = std::make_shared<MemoryBus>();
+    auto make = [bus, id](Subscriptions s) { return std::make_unique<MemoryTransport>(bus, id, s); };
+    auto flow_t = make(participant_subscriptions("flow"));
+    auto struct_t = make(participant_subscriptions("structure"));
+    auto coord_t = make(coordinator_subscriptions());
+    std::thread flow([&] {
+      Participant part(*flow_t, {"flow", "flow"});
+      part.join(Duration(5000));
+      run_mock_flow_node(part, p.flow, Duration(5000), hooks_of("flow"));
+    });
+    std::thread structure([&] {
+      Participant part(*struct_t, {"structure", "structure"});
+      part.join(Duration(5000));
+      run_linear_structure_node(part, LinearTestStructure(p.structure), Duration(5000),
+                                hooks_of("structure"));
+    });
+    auto s = p.coupling;
+    s.restart_step = restart_step;
+    if (restart_step > 0) s.restart_state = coordinator.at(restart_step);
+    if (make_trim) s.trim = make_trim();
+    Recorder rec;
+    const auto outcome = Coordinator(*coord_t, s, &rec).run();
+    flow.join();
+    structure.join();
+    EXPECT_TRUE(outcome.ok()) << outcome.message;
+    if (restart_step == 0) coordinator = rec.checkpoints;
+    return rec.steps;
+  }
+};
 }  // namespace
 
 TEST(CouplingMemory, ExplicitSchemeReproducesTheHandComputedSequence) {
@@ -176,51 +232,10 @@ TEST(CouplingMemory, RestartFromACheckpointReproducesTheUninterruptedRun) {
   auto p = linear_problem(-0.4, 36 * 3);
   p.flow.components[0].sin_1 = 80;  // the loads vary around the revolution
   p.coupling.checkpoint_revolutions = 1;
-  std::map<std::string, std::map<std::int64_t, BladeMotion>> store;
-  std::mutex m;
-  std::vector<std::int64_t> saved;
-  std::map<std::int64_t, std::vector<std::vector<double>>> periodicity;  // the coordinator's checkpoints
-  auto run = [&](const std::string& id, std::int64_t restart_step) {
-    auto bus = std::make_shared<MemoryBus>();
-    auto make = [bus, id](Subscriptions s) { return std::make_unique<MemoryTransport>(bus, id, s); };
-    auto flow_t = make(participant_subscriptions("flow"));
-    auto struct_t = make(participant_subscriptions("structure"));
-    auto coord_t = make(coordinator_subscriptions());
-    auto hooks_of = [&](const std::string& who) {
-      NodeHooks h;
-      h.save_checkpoint = [&, who](std::int64_t step, const BladeMotion& s) {
-        std::lock_guard lock(m);
-        store[who][step] = s;
-        saved.push_back(step);
-      };
-      h.restore_checkpoint = [&, who](std::int64_t step) {
-        std::lock_guard lock(m);
-        return store.at(who).at(step);
-      };
-      return h;
-    };
-    std::thread flow([&] {
-      Participant part(*flow_t, {"flow", "flow"});
-      part.join(Duration(5000));
-      run_mock_flow_node(part, p.flow, Duration(5000), hooks_of("flow"));
-    });
-    std::thread structure([&] {
-      Participant part(*struct_t, {"structure", "structure"});
-      part.join(Duration(5000));
-      run_linear_structure_node(part, LinearTestStructure(p.structure), Duration(5000),
-                                hooks_of("structure"));
-    });
-    auto s = p.coupling;
-    s.restart_step = restart_step;
-    if (restart_step > 0) s.restart_periodicity = periodicity.at(restart_step);
-    Recorder rec;
-    const auto outcome = Coordinator(*coord_t, s, &rec).run();
-    flow.join();
-    structure.join();
-    EXPECT_TRUE(outcome.ok()) << outcome.message;
-    if (restart_step == 0) periodicity = rec.periodicity;
-    return rec.steps;
-  };
+  CheckpointedRuns runs;
+  auto run = [&](const std::string& id, std::int64_t restart_step) { return runs.run(p, id, restart_step); };
+  auto& saved = runs.saved;
+  auto& coordinator = runs.coordinator;
   const auto a = run("run-uninterrupted", 0);
   ASSERT_EQ(a.size(), 108u);
   EXPECT_EQ(saved, (std::vector<std::int64_t>{36, 36, 72, 72}));
@@ -235,8 +250,9 @@ TEST(CouplingMemory, RestartFromACheckpointReproducesTheUninterruptedRun) {
     EXPECT_EQ(b[i].loads.fz, ra.loads.fz) << "step " << ra.step;
   }
   // the coordinator's own checkpoint: the periodicity check goes on as if uninterrupted
-  ASSERT_EQ(periodicity.count(72), 1u);
-  EXPECT_EQ(periodicity.at(72).size(), 36u) << "one revolution of channels";
+  ASSERT_EQ(coordinator.count(72), 1u);
+  EXPECT_EQ(coordinator.at(72).last_revolution.size(), 36u) << "one revolution of channels";
+  EXPECT_FALSE(coordinator.at(72).trim) << "an untrimmed run has no trim state";
   ASSERT_FALSE(std::isnan(a.back().periodicity));
   EXPECT_EQ(b.back().periodicity, a.back().periodicity);
   // a restart step beyond the run's end is refused with the setting to change
@@ -251,7 +267,7 @@ TEST(CouplingMemory, RestartFromACheckpointReproducesTheUninterruptedRun) {
   }
   // so is a periodicity record that is not one revolution (a checkpoint of another case)
   s.restart_step = 72;
-  s.restart_periodicity.assign(3, std::vector<double>(6, 0.0));
+  s.restart_state.last_revolution.assign(3, std::vector<double>(6, 0.0));
   EXPECT_THROW(Coordinator(t, s), std::invalid_argument);
 }
 
@@ -464,6 +480,11 @@ struct DiagonalTrimLaw : TrimLaw {
     history.push_back(now);
     return u;
   }
+  std::vector<double> save() const override { return {now.theta0, now.theta1c, now.theta1s}; }
+  void restore(const std::vector<double>& v) override {
+    if (v.size() != 3) throw std::invalid_argument("not a DiagonalTrimLaw state");
+    now = {v[0], v[1], v[2]};
+  }
 };
 
 }  // namespace
@@ -531,11 +552,53 @@ TEST(CouplingMemory, TrimMovesTheCommandedControlsUntilTheLoadsReachTheTarget) {
   EXPECT_GT(steps.back().controls.theta1s, 0.0);
 }
 
-// A trimmed run cannot restart yet: its checkpoints do not hold the trim's controls.
-TEST(CouplingMemory, TrimmedRunRefusesARestart) {
-  auto p = linear_problem(0.0, 72);
-  p.coupling.trim = std::make_shared<DiagonalTrimLaw>();
-  p.coupling.restart_step = 36;
-  auto t = memory_factory("run-trim-restart")(coordinator_subscriptions());
-  EXPECT_THROW(Coordinator(*t, p.coupling), std::invalid_argument);
+// A trimmed run restarts from a checkpoint taken while it trims (the controls ramping, a steady
+// revolution half recorded) and goes on as the uninterrupted run to the bit: the coordinator's checkpoint
+// holds the trim's controls, its revolution record and the law's state.
+TEST(CouplingMemory, TrimmedRunRestartsMidTrimAndRepeatsTheUninterruptedRun) {
+  auto p = linear_problem(-0.4, 36 * 5);
+  p.flow.pitch_gain = 4000;
+  p.coupling.checkpoint_revolutions = 1;
+  p.coupling.trim_max_wait = 1;
+  auto make_trim = [] {
+    auto law = std::make_shared<DiagonalTrimLaw>();
+    law->jt = 5000, law->jm = 3000;  // not the exact sensitivity: several updates
+    law->target = 3000, law->tol_t = 1.0, law->tol_m = 0.5;
+    law->now = {0.02, 0.0, 0.0};
+    return law;
+  };
+  p.coupling.start_controls = {0.02, 0.0, 0.0};
+  CheckpointedRuns runs;
+  const auto a = runs.run(p, "run-trim-whole", 0, make_trim);
+  ASSERT_EQ(a.size(), 180u);
+  ASSERT_EQ(runs.coordinator.count(72), 1u);
+  const auto& state = runs.coordinator.at(72).trim;
+  ASSERT_TRUE(state) << "a trimmed run's checkpoint holds its trim state";
+  EXPECT_FALSE(state->psi.empty()) << "the checkpoint falls inside a recorded revolution";
+  EXPECT_NE(a[71].controls.theta0, a[35].controls.theta0) << "the trim has moved the collective by then";
+  const auto b = runs.run(p, "run-trim-restarted", 72, make_trim);
+  ASSERT_EQ(b.size(), 108u);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const auto& ra = a[72 + i];
+    ASSERT_EQ(b[i].step, ra.step);
+    EXPECT_EQ(b[i].controls.theta0, ra.controls.theta0) << "step " << ra.step;
+    EXPECT_EQ(b[i].controls.theta1c, ra.controls.theta1c) << "step " << ra.step;
+    EXPECT_EQ(b[i].trimmed, ra.trimmed) << "step " << ra.step;
+    EXPECT_EQ(b[i].loads.fz, ra.loads.fz) << "step " << ra.step;
+  }
+  // without its trim state a trimmed run refuses the restart, naming what is missing
+  auto s = p.coupling;
+  s.trim = make_trim();
+  s.restart_step = 72;
+  MemoryTransport t(std::make_shared<MemoryBus>(), "run-trim-no-state", coordinator_subscriptions());
+  try {
+    Coordinator c(t, s);
+    ADD_FAILURE() << "accepted a trimmed restart without its trim state";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no trim state"), std::string::npos) << e.what();
+  }
+  // nor one whose revolution record is not of this run
+  s.restart_state.trim = *state;
+  s.restart_state.trim->flap_before.assign(5, 0.0);
+  EXPECT_THROW(Coordinator(t, s), std::invalid_argument);
 }

@@ -90,8 +90,9 @@ TEST(CoupledMarch, AdvanceToMarchesWholeStepsAndARestoredStateRepeatsThem) {
 // A coupled trim's commanded controls (RotorRun::command_controls, as rotor-flow-node applies each
 // StepCommand's): one more degree of collective over 30 deg of azimuth pitches the grid up, and the
 // blade lifts more 80 deg later; a repeat of the commanded steps from the saved state gives the same
-// loads to the bit (implicit coupling). Measured: fz +51 % at 0.6 m, +46 % at 0.9 m. (Over 3 deg the
-// same change rings: the blade thrust swings between 40 and 140 N for 80 deg.)
+// loads to the bit (implicit coupling), and a restore takes the controls back too. Measured: fz +51 % at 0.6
+// m, +46 % at 0.9 m. (Over 3 deg the same change rings: the blade thrust swings between 40 and 140 N for 80
+// deg.)
 TEST(CoupledMarch, CommandedCollectiveRaisesTheLiftAndRepeatsToTheBit) {
   const fd::RotorSetup r = setup();
   const std::atomic<bool> stop{false};
@@ -111,7 +112,7 @@ TEST(CoupledMarch, CommandedCollectiveRaisesTheLiftAndRepeatsToTheBit) {
     EXPECT_TRUE(run.advance_to(run.outcome().solver->time() + 160 * dt, stop));
     return run.loads_at(spans);
   };
-  const auto base = march(0.0), raised = march(1.0), again = march(1.0);
+  const auto base = march(0.0), raised = march(1.0), again = march(1.0), base_again = march(0.0);
   for (std::size_t m = 0; m < spans.size(); ++m) {
     std::printf("fz at %.1f m: %.2f N/m at the case's collective, %.2f with 1 deg more\n", spans[m],
                 base[m].fz, raised[m].fz);
@@ -119,6 +120,8 @@ TEST(CoupledMarch, CommandedCollectiveRaisesTheLiftAndRepeatsToTheBit) {
     EXPECT_GT(raised[m].fz, 1.2 * base[m].fz) << spans[m];
   }
   for (std::size_t m = 0; m < spans.size(); ++m) EXPECT_EQ(again[m].fz, raised[m].fz) << spans[m];
+  // the restore takes the controls back as well
+  for (std::size_t m = 0; m < spans.size(); ++m) EXPECT_EQ(base_again[m].fz, base[m].fz) << spans[m];
   fs::remove_all(dir);
 }
 
@@ -154,6 +157,9 @@ TEST(FlowNodePieces, CheckpointRoundTripRestoresTheMarch) {
   fd::RotorRun run(r, dir);
   run.hover(stop);
   run.set_elastic_motion(bending(r.radius_m / r.chord_m, 0.05));
+  // a trimmed run's commanded controls, still ramping at the checkpoint and after it
+  const double psi = run.azimuth();
+  run.command_controls({r.operating.theta0 + 0.01, 0.004, -0.006}, psi, psi + 10 * r.dpsi_rad);
   ASSERT_TRUE(run.advance_to(run.outcome().solver->time() + 2 * r.options.dt, stop));
   fd::FlowNodeState s{
       run.coupling_state(), 1.25, bending(r.radius_m / r.chord_m, 0.05)(0.3), {0.3, 0.7, 1.1}};
@@ -169,6 +175,7 @@ TEST(FlowNodePieces, CheckpointRoundTripRestoresTheMarch) {
   ASSERT_EQ(back.motion_start.size(), s.motion_start.size());
   EXPECT_EQ(back.motion_start.back().w, s.motion_start.back().w);
   EXPECT_EQ(back.stations, s.stations);
+  EXPECT_EQ(back.run.controls, s.run.controls);
   ASSERT_EQ(back.run.solver.x_previous.size(), s.run.solver.x_previous.size());
   EXPECT_EQ(back.run.solver.x_previous.back().z, s.run.solver.x_previous.back().z);
   const std::vector<double> spans{0.5, 1.0};

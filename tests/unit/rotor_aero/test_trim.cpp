@@ -143,6 +143,43 @@ TEST(Trim, MeasuredSensitivityTrimsAPlantTheModelGetsWrong) {
   EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
 }
 
+// A restarted run's controller (TrimController::restore on a fresh one) goes on as the uninterrupted
+// one: restored after every update of the measuring trim above, each copy makes the same controls to the
+// bit from there on; a state of another trim is refused.
+TEST(Trim, RestoredControllerGoesOnAsTheUninterruptedOne) {
+  const double c = std::cos(60 * kDeg), s = std::sin(60 * kDeg);
+  const TrimJacobian plant = {
+      {{3000.0, 0.0, 400.0}, {0.0, 500.0 * c, -600.0 * s}, {300.0, 500.0 * s, 600.0 * c}}};
+  const auto loads_at = linear_plant(plant);
+  TrimSettings set = plant_settings(10);
+  set.measure_sensitivity = true;
+  set.relaxation = 0.6;  // several Newton steps after the measuring ones
+  TrimController whole(set, kModel, {});
+  std::vector<TrimController::State> states;
+  std::vector<TrimControls> controls;
+  for (int m = 0; m < 12 && !whole.converged(); ++m) {
+    states.push_back(whole.state());
+    whole.update(loads_at(whole.controls()));
+    controls.push_back(whole.controls());
+  }
+  ASSERT_TRUE(whole.converged());
+  ASSERT_GT(states.size(), 5u);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    TrimController resumed(set, kModel, {});
+    resumed.restore(states[k]);
+    for (std::size_t m = k; m < states.size(); ++m) {
+      resumed.update(loads_at(resumed.controls()));
+      EXPECT_EQ(resumed.controls().theta0, controls[m].theta0) << "restored at " << k << ", update " << m;
+      EXPECT_EQ(resumed.controls().theta1s, controls[m].theta1s) << "restored at " << k << ", update " << m;
+    }
+    EXPECT_TRUE(resumed.converged());
+  }
+  TrimController::State other = states[2];
+  other.measured = 3, other.updates = 1;
+  TrimController fresh(set, kModel, {});
+  EXPECT_THROW(fresh.restore(other), std::invalid_argument);
+}
+
 TEST(Trim, SingularSensitivityIsRefused) {
   const TrimJacobian j = {{{3000.0, 0.0, 400.0}, {0.0, 0.0, 0.0}, {300.0, 0.0, 600.0}}};
   EXPECT_THROW(TrimController(TrimSettings{}, j, {}), std::invalid_argument);

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "rotor/coupling/acceleration.hpp"
@@ -33,6 +34,31 @@ class TrimLaw {
   /// blade's thrust int fz dr [N] and flap moment about the hub int r fz dr [N m] there.
   virtual TrimUpdate update(const std::vector<double>& psi, const std::vector<double>& thrust,
                             const std::vector<double>& flap_moment) = 0;
+  /// The law's own state as numbers for the coordinator's checkpoint, and back: a restarted run's law
+  /// goes on as the uninterrupted run's would.
+  [[nodiscard]] virtual std::vector<double> save() const = 0;
+  /// @throws std::invalid_argument when `state` is not one of this law's (another case's checkpoint).
+  virtual void restore(const std::vector<double>& state) = 0;
+};
+
+/// Where a trimmed run's trim stands at a checkpoint (CoordinatorState).
+struct TrimState {
+  PitchControls from, to;  ///< the commanded controls ramp from -> to ...
+  double psi_change = 0;   ///< ... from this rotor azimuth [rad] since the run's start
+  bool trimmed = false;
+  int waited = 0;  ///< steady revolutions judged since the last change
+  /// The steady revolution being recorded (azimuth [rad], blade thrust [N], flap moment [N m]) and the
+  /// flap moment of the one before it (the settling check).
+  std::vector<double> psi, thrust, flap, flap_before;
+  std::vector<double> law;  ///< TrimLaw::save()
+};
+
+/// The coordinator's own part of a checkpoint: with it a restarted run judges periodicity and trims
+/// exactly as the uninterrupted run.
+struct CoordinatorState {
+  /// The periodicity check's last complete revolution (empty before the first).
+  std::vector<std::vector<double>> last_revolution;
+  std::optional<TrimState> trim;  ///< a trimmed run's
 };
 
 struct CouplingSettings {
@@ -59,9 +85,10 @@ struct CouplingSettings {
   /// of the interrupted run), the structure answering with the motion it holds, and the run goes on
   /// from there.
   std::int64_t restart_step = 0;
-  /// The periodicity check's last complete revolution at the restart step (on_checkpoint); empty: the
-  /// restarted run's first revolution is not compared with the one before it.
-  std::vector<std::vector<double>> restart_periodicity;
+  /// The coordinator's checkpoint of the restart step (on_checkpoint). Without a last revolution the
+  /// restarted run's first revolution is not compared with the one before it; a trimmed run refuses a
+  /// restart without its trim state.
+  CoordinatorState restart_state;
   /// Trim (operating.trim); null: every participant keeps the case's controls. The commanded controls
   /// start at start_controls and move to each update's over control_ramp_rad of azimuth (smoothstep);
   /// each update judges a whole revolution at steady controls (after the start ramp, after the last
@@ -109,9 +136,8 @@ class CoordinatorObserver {
   virtual void on_step(const StepRecord&) {}
   virtual void on_message(const std::string&) {}
   /// Every participant confirmed its checkpoint of step n: a restart may resume from n, given the
-  /// periodicity check's last complete revolution (CouplingSettings::restart_periodicity).
-  virtual void on_checkpoint(std::int64_t /*step*/,
-                             const std::vector<std::vector<double>>& /*last_revolution*/) {}
+  /// coordinator's own state there (CouplingSettings::restart_state).
+  virtual void on_checkpoint(std::int64_t /*step*/, const CoordinatorState& /*state*/) {}
 };
 
 struct RunOutcome {
@@ -177,6 +203,8 @@ class Coordinator {
   PitchControls controls_at(double psi) const;
   /// The revolution just recorded repeats the steady one before it (or the wait is over).
   bool settled_revolution();
+  TrimState trim_state() const;
+  void restore_trim(const TrimState& t);
 
   Transport& transport_;
   CouplingSettings s_;

@@ -87,6 +87,22 @@ class TrimController {
   /// The sensitivity the Newton steps use (the measured one once the first three updates are done).
   [[nodiscard]] const TrimJacobian& sensitivity() const { return j_; }
 
+  /// Everything an update depends on besides the settings: a restarted run's controller goes on from
+  /// it exactly as the uninterrupted one.
+  struct State {
+    TrimJacobian sensitivity{};
+    TrimControls controls, start;
+    TrimLoads error, base;  ///< last error; the loads at the start (measure_sensitivity)
+    int measured = 0;       ///< sensitivity columns measured so far
+    bool converged = false;
+    int updates = 0;
+  };
+  [[nodiscard]] State state() const;
+  /// On a controller made with the run's settings and model sensitivity.
+  /// @throws std::invalid_argument when s's model sensitivity is singular or its counts are out of
+  /// range (not a state of this trim).
+  void restore(const State& s);
+
  private:
   bool measuring(const TrimLoads& measured);
   TrimSettings s_;
