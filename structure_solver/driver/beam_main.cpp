@@ -73,6 +73,12 @@ int run(const app::Args& args) {
     // The same time arithmetic as the coordinator's commands: loads at the end of the step.
     const double t_end = static_cast<double>(n) * coupling.dt_s + coupling.dt_s;
     const auto loads = structure_driver::to_sectional(source.at(t_end, motion));
+    if (const auto pitch =
+            structure_driver::case_pitch(*c, blade.collective, dyn.model().rotor_speed(), t_end);
+        pitch && dyn.set_pitch(*pitch) != structure::Status::kSuccess) {
+      std::cerr << "rotor-beam: step " << n << ": " << dyn.message() << '\n';
+      return 3;
+    }
     if (dyn.step(loads) != structure::Status::kSuccess) {
       std::cerr << "rotor-beam: Newmark step " << n << " diverged (non-finite state)\n";
       return 3;

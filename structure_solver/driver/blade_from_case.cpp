@@ -1,5 +1,6 @@
 #include "blade_from_case.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace rotor::structure_driver {
@@ -55,6 +56,20 @@ structure::PhysicsOptions physics_from_case(const config::Case& c, const Overrid
   p.coriolis = o.coriolis.value_or(c.structure().coriolis());
   p.inplane_softening = c.structure().inplane_softening();
   return p;
+}
+
+structure::PitchMotion pitch_at(double theta0, double theta1c, double theta1s, double omega, double t) {
+  const double psi = omega * t;
+  const double cyclic = theta1c * std::cos(psi) + theta1s * std::sin(psi);
+  return {theta0 + cyclic, -omega * omega * cyclic};
+}
+
+std::optional<structure::PitchMotion> case_pitch(const config::Case& c, double theta0, double omega,
+                                                 double t) {
+  constexpr double kRad = std::numbers::pi / 180;
+  const auto& o = c.operating();
+  if (o.cyclic_cos_deg() == 0 && o.cyclic_sin_deg() == 0) return std::nullopt;
+  return pitch_at(theta0, o.cyclic_cos_deg() * kRad, o.cyclic_sin_deg() * kRad, omega, t);
 }
 
 }  // namespace rotor::structure_driver

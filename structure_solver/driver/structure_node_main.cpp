@@ -1,8 +1,10 @@
 // rotor-structure-node: the FE beam structure participant (DESIGN.md §4). Joins a run, builds the blade
 // model from the case it receives, and answers each solve command with one Newmark step under the loads
 // relayed by the coordinator; a repeated step (implicit coupling) restarts from the step's saved state, and a
-// restored checkpoint (a restarted run) is answered with the motion it holds.
+// restored checkpoint (a restarted run) is answered with the motion it holds. The blade takes the pitch
+// at each step's end: a trimmed run's commanded controls, or the case's cyclic (BladeDynamics::set_pitch).
 #include <iostream>
+#include <optional>
 
 #include "blade_from_case.hpp"
 #include "participant_main.hpp"
@@ -11,6 +13,17 @@
 using namespace rotor;
 
 namespace {
+
+/// The pitch at the end of the step cmd commands: the trim's controls when the command carries them,
+/// else the case's cyclic (none without, when the blade keeps the case's collective).
+std::optional<structure::PitchMotion> step_pitch(const coupling::StepCommand& cmd, const config::Case& c,
+                                                 const structure::BladeDynamics& dyn, double theta0) {
+  const double t = cmd.time_s + cmd.dt_s, omega = dyn.model().rotor_speed();
+  if (cmd.has_controls)
+    return structure_driver::pitch_at(cmd.controls.theta0, cmd.controls.theta1c, cmd.controls.theta1s, omega,
+                                      t);
+  return structure_driver::case_pitch(c, theta0, omega, t);
+}
 
 void serve(coupling::Participant& p, const config::Case& c, coupling::Duration timeout, const std::string& out) {
   const auto blade = structure_driver::blade_from_case(c);
@@ -34,6 +47,11 @@ void serve(coupling::Participant& p, const config::Case& c, coupling::Duration t
       }
       const auto loads = structure_driver::to_sectional(p.read_loads(timeout));
       dyn.restore(start);  // a repeated step (implicit coupling) starts again from the same state
+      if (const auto pitch = step_pitch(*cmd, c, dyn, blade.collective);
+          pitch && dyn.set_pitch(*pitch) != structure::Status::kSuccess) {
+        p.fail("structure model at the commanded pitch: " + dyn.message());
+        continue;
+      }
       if (dyn.step(loads) != structure::Status::kSuccess) {
         p.fail("Newmark step diverged (non-finite state)");
         continue;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "rotation.hpp"
 #include "rotor/structure/equilibrium.hpp"
 #include "rotor/structure/modal.hpp"
 
@@ -51,9 +52,64 @@ BladeDynamics::BladeDynamics(BladeDefinition definition, PhysicsOptions physics,
   const double ratio_2 = std::isnan(options_.damping_ratio_2) ? options_.damping_ratio : options_.damping_ratio_2;
   if (!(ratio_2 >= 0.0)) throw std::invalid_argument("DynamicsOptions: damping_ratio_2 must be >= 0");
   damping_ = rayleigh_from_modal(w1, options_.damping_ratio, w2, ratio_2);
-  const SparseMatrix c = rayleigh_matrix(damping_, mats_.mass, mats_.stiffness) + mats_.gyroscopic;
-  newmark_ = std::make_unique<Newmark>(mats_.mass, c, mats_.stiffness, options_.dt, options_.newmark);
+  damping_matrix_ = rayleigh_matrix(damping_, mats_.mass, mats_.stiffness) + mats_.gyroscopic;
+  newmark_ =
+      std::make_unique<Newmark>(mats_.mass, damping_matrix_, mats_.stiffness, options_.dt, options_.newmark);
   if (newmark_->status() != Status::kSuccess) fail(newmark_->status(), "Newmark effective stiffness");
+}
+
+Status BladeDynamics::set_pitch(const PitchMotion& p) {
+  if (status_ != Status::kSuccess) return status_;
+  if (!std::isfinite(p.theta) || !std::isfinite(p.acceleration) ||
+      std::abs(p.theta) >= 0.5 * std::numbers::pi)
+    throw std::invalid_argument("BladeDynamics::set_pitch: the pitch must be finite and within +-90 deg");
+  if (!pitched_ || p.theta != pitch()) {
+    BladeDefinition d = model_.definition();
+    d.collective = p.theta;
+    BeamModel model(std::move(d), model_.physics());
+    const EquilibriumResult eq = solve_equilibrium(model);  // from the undeformed blade: history-free
+    if (eq.status != Status::kSuccess) {
+      message_ =
+          "equilibrium at pitch " + std::to_string(p.theta * 180 / std::numbers::pi) + " deg: " + eq.message;
+      return eq.status;
+    }
+    StructuralMatrices mats = model.assemble(eq.q);
+    SparseMatrix c = rayleigh_matrix(damping_, mats.mass, mats.stiffness) + mats.gyroscopic;
+    auto newmark = std::make_unique<Newmark>(mats.mass, c, mats.stiffness, options_.dt, options_.newmark);
+    if (newmark->status() != Status::kSuccess) {
+      message_ =
+          "Newmark effective stiffness at pitch " + std::to_string(p.theta * 180 / std::numbers::pi) + " deg";
+      return newmark->status();
+    }
+    pitch_offset_ = mats.stiffness * model.reduce(eq.q - q_eq_);
+    model_ = std::move(model);
+    mats_ = std::move(mats);
+    damping_matrix_ = std::move(c);
+    newmark_ = std::move(newmark);
+  }
+  pitched_ = true;
+  feathering_ = p.acceleration;
+  return Status::kSuccess;
+}
+
+Eigen::VectorXd BladeDynamics::feathering_loads(double acceleration) const {
+  const BladeDefinition& d = model_.definition();
+  const Eigen::Matrix3d cone = detail::rot_y(-d.precone);
+  const Eigen::Vector3d axis = cone.col(0);
+  SectionalLoads l;
+  const double e = model_.node_span().front(), tip = model_.node_span().back();
+  for (int i = 0; i <= 2 * model_.num_elements(); ++i) {
+    const double s = e + (tip - e) * i / (2.0 * model_.num_elements());
+    const SectionProperties& sp = d.sections.at(s);
+    const Eigen::Matrix3d frame = cone * detail::rot_x(d.collective + sp.pretwist);
+    const Eigen::Vector3d normal =
+        frame.col(2);  // where a point ahead of the pitch axis moves as theta grows
+    l.radius.push_back(s);
+    l.force.push_back(-sp.mass * sp.cg_offset * acceleration * normal);
+    const double inertia = sp.polar_inertia() + sp.mass * sp.cg_offset * (sp.cg_offset - sp.ea_offset);
+    l.moment.push_back(-inertia * acceleration * axis);
+  }
+  return consistent_nodal_loads(model_, l);
 }
 
 Status BladeDynamics::fail(Status s, std::string why) {
@@ -64,7 +120,8 @@ Status BladeDynamics::fail(Status s, std::string why) {
 
 Status BladeDynamics::start_from_static(const SectionalLoads& loads) {
   if (status_ != Status::kSuccess) return status_;
-  const Eigen::VectorXd p = model_.reduce(consistent_nodal_loads(model_, loads));
+  Eigen::VectorXd p = model_.reduce(consistent_nodal_loads(model_, loads));
+  if (pitched_) p += pitch_offset_ + model_.reduce(feathering_loads(feathering_));
   Eigen::SimplicialLDLT<SparseMatrix> k(mats_.stiffness);
   if (k.info() != Eigen::Success) return Status::kSingular;
   const Eigen::VectorXd q = k.solve(p);
@@ -79,7 +136,15 @@ Status BladeDynamics::step(const SectionalLoads& loads_next) {
 Status BladeDynamics::step_nodal(const Eigen::VectorXd& loads_next_full) {
   if (status_ != Status::kSuccess) return status_;
   NewmarkState next = state_;
-  const Status s = newmark_->step(next, model_.reduce(loads_next_full));
+  Eigen::VectorXd p = model_.reduce(loads_next_full);
+  if (pitched_) {
+    // The state's load as the present operator sees the state: the incremental step is then the
+    // equation of motion at the step's end with this operator, whatever operator the state was made by.
+    next.load = mats_.mass * next.qddot + damping_matrix_ * next.qdot + mats_.stiffness * next.q;
+    p += pitch_offset_;
+    if (feathering_ != 0.0) p += model_.reduce(feathering_loads(feathering_));
+  }
+  const Status s = newmark_->step(next, p);
   if (s == Status::kSuccess) state_ = std::move(next);
   return s;
 }

@@ -10,6 +10,18 @@
 //         (implicit coupling: blade.restore(saved) and step again with the new loads)
 // Loads are the aerodynamic (non-centrifugal) sectional loads in the hub rotating frame; the centrifugal
 // field is in the equilibrium. motion() is total: equilibrium plus dynamic perturbation.
+//
+// Commanded pitch (a trimmed coupled run): set_pitch before a step turns the whole blade about its pitch
+// axis to the commanded pitch at the step's end, as the pitch bearing inboard of the clamp does. The
+// blade is then linearised about its equilibrium at that pitch (section axes, propeller moment,
+// flap-lag coupling of the pitched principal axes) while its displacement and velocity carry on: the
+// unknowns stay the displacement from the first equilibrium, q = q_eq(0) + p, and each step solves
+//   M p'' + C(theta) p' + K(theta) (p - (q_eq(theta) - q_eq(0))) = P_aero + P_feathering,
+// with the rigid feathering motion's inertia P_feathering: per unit span a force -m d theta'' along the
+// section normal (d the centre of mass ahead of the pitch axis) and a moment about the elastic axis
+// -(I_cg + m d (d - e)) theta'' along the pitch axis (e the elastic axis ahead of it). Left out: the
+// feathering rate's Coriolis and centrifugal cross terms (theta' Omega), of the order of theta' / Omega
+// against one.
 
 #include <Eigen/Dense>
 #include <limits>
@@ -29,6 +41,12 @@ namespace rotor::structure {
 struct ModeId {
   ModeKind kind = ModeKind::kFlap;
   int index = 1;
+};
+
+/// The blade's rigid pitch about its pitch axis at a step's end (set_pitch).
+struct PitchMotion {
+  double theta = 0.0;         ///< pitch [rad], nose up; replaces the definition's collective
+  double acceleration = 0.0;  ///< theta'' [rad/s^2]
 };
 
 struct DynamicsOptions {
@@ -58,7 +76,8 @@ class BladeDynamics {
   const StructuralMatrices& matrices() const { return mats_; }
   double time() const { return state_.time; }
 
-  // Rest at the static linear solution under `loads` (the Newmark state's load is set to them).
+  // Rest at the static linear solution under `loads` (the Newmark state's load is set to them); after
+  // set_pitch, at that pitch with its feathering inertia.
   Status start_from_static(const SectionalLoads& loads);
 
   // @pre status() == kSuccess. @post time advanced by dt; on failure the state is unchanged.
@@ -71,8 +90,20 @@ class BladeDynamics {
   const NewmarkState& state() const { return state_; }
   void restore(const NewmarkState& s);
 
+  /// The pitch of the next step (see the file comment): the model, equilibrium and Newmark operator at
+  /// p.theta (rebuilt when it changes; the same pitch gives the same operator, whatever came before, so
+  /// a restored state repeats its steps to the bit). Every later step solves in the form above; a blade
+  /// never given a pitch keeps the definition's collective and the incremental steps. The damping keeps
+  /// its Rayleigh coefficients. Failure (equilibrium or factorisation at that pitch) leaves the blade as
+  /// it was and is returned with message().
+  Status set_pitch(const PitchMotion& p);
+  /// The pitch of the present operator [rad].
+  double pitch() const { return model_.definition().collective; }
+
  private:
   Status fail(Status s, std::string why);
+  /// Consistent nodal loads of the feathering inertia (full vector) at acceleration theta''.
+  Eigen::VectorXd feathering_loads(double acceleration) const;
 
   BeamModel model_;
   DynamicsOptions options_;
@@ -83,6 +114,12 @@ class BladeDynamics {
   RayleighCoefficients damping_;
   std::unique_ptr<Newmark> newmark_;
   NewmarkState state_;
+  // commanded pitch (set_pitch): the operator's damping matrix, the load K(theta) (q_eq(theta) - q_eq(0))
+  // (reduced) and the feathering acceleration of the next step
+  bool pitched_ = false;
+  SparseMatrix damping_matrix_;
+  Eigen::VectorXd pitch_offset_;
+  double feathering_ = 0.0;
 };
 
 }  // namespace rotor::structure
