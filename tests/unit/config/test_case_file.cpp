@@ -75,7 +75,8 @@ TEST_P(ReferenceCase, RoundTripsThroughText) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, ReferenceCase,
                          ::testing::Values("mr1_hover.pbtxt", "mr1_forward.pbtxt", "mock_flow.pbtxt",
-                                           "mock_flow_implicit.pbtxt"));
+                                           "mock_flow_implicit.pbtxt", "mr1_forward_trim_blade_element.pbtxt",
+                                           "mr1_forward_trim_coupled.pbtxt"));
 
 TEST(ReferenceCases, UsageFollowsParticipants) {
   const auto hover = rc::load_case_file(case_path("mr1_hover.pbtxt"));

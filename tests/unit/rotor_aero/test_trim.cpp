@@ -115,14 +115,18 @@ TEST(Trim, ControllerReachesTheTargetOfAPlantItModelsOnlyApproximately) {
   EXPECT_EQ(trim.updates(), updates);
 }
 
+// A plant whose cyclic response is turned 60 deg from the model's (as an elastic blade's flapping turns it).
+TrimJacobian turned_plant() {
+  const double c = std::cos(60 * kDeg), s = std::sin(60 * kDeg);
+  return {{{3000.0, 0.0, 400.0}, {0.0, 500.0 * c, -600.0 * s}, {300.0, 500.0 * s, 600.0 * c}}};
+}
+
 // measure_sensitivity: three updates step one control each, then Newton with the measured response.
 // On a linear plant whose cyclic response is turned 60 deg from the model's (as an elastic blade's
 // flapping turns it), the model's sensitivity sends the fixed relaxed iteration round in circles; the
 // measured one trims in the first Newton step after the three measuring ones.
 TEST(Trim, MeasuredSensitivityTrimsAPlantTheModelGetsWrong) {
-  const double c = std::cos(60 * kDeg), s = std::sin(60 * kDeg);
-  const TrimJacobian plant = {
-      {{3000.0, 0.0, 400.0}, {0.0, 500.0 * c, -600.0 * s}, {300.0, 500.0 * s, 600.0 * c}}};
+  const TrimJacobian plant = turned_plant();
   const auto loads_at = linear_plant(plant);
   TrimSettings set = plant_settings(10);
   set.measure_sensitivity = true;
@@ -147,9 +151,7 @@ TEST(Trim, MeasuredSensitivityTrimsAPlantTheModelGetsWrong) {
 // one: restored after every update of the measuring trim above, each copy makes the same controls to the
 // bit from there on; a state of another trim is refused.
 TEST(Trim, RestoredControllerGoesOnAsTheUninterruptedOne) {
-  const double c = std::cos(60 * kDeg), s = std::sin(60 * kDeg);
-  const TrimJacobian plant = {
-      {{3000.0, 0.0, 400.0}, {0.0, 500.0 * c, -600.0 * s}, {300.0, 500.0 * s, 600.0 * c}}};
+  const TrimJacobian plant = turned_plant();
   const auto loads_at = linear_plant(plant);
   TrimSettings set = plant_settings(10);
   set.measure_sensitivity = true;
