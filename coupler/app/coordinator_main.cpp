@@ -82,8 +82,8 @@ std::vector<std::vector<double>> load_periodicity(const std::string& path) {
 }
 
 // One named row per line ("name,v,v,..."; a name alone for an empty row).
-const char* const kTrimRows[] = {"from", "to",          "psi_change", "trimmed_waited", "psi", "thrust",
-                                 "flap", "flap_before", "law"};
+const char* const kTrimRows[] = {"from", "to",         "psi_change",    "trimmed_waited", "psi", "thrust",
+                                 "flap", "psi_before", "thrust_before", "flap_before",    "law"};
 
 void save_trim(const std::string& path, const coupling::TrimState& t) {
   std::ofstream out(path);
@@ -91,10 +91,12 @@ void save_trim(const std::string& path, const coupling::TrimState& t) {
                                       {t.to.theta0, t.to.theta1c, t.to.theta1s},
                                       {t.psi_change},
                                       {t.trimmed ? 1.0 : 0.0, static_cast<double>(t.waited)},
-                                      t.psi,
-                                      t.thrust,
-                                      t.flap,
-                                      t.flap_before,
+                                      t.recording.psi,
+                                      t.recording.thrust,
+                                      t.recording.flap_moment,
+                                      t.before.psi,
+                                      t.before.thrust,
+                                      t.before.flap_moment,
                                       t.law};
   for (std::size_t i = 0; i < std::size(rows); ++i) {
     out << kTrimRows[i] << (rows[i].empty() ? "" : ",");
@@ -129,8 +131,9 @@ std::optional<coupling::TrimState> load_trim(const std::string& path) {
   t.psi_change = row("psi_change", 1)[0];
   t.trimmed = state[0] != 0.0;
   t.waited = static_cast<int>(state[1]);
-  t.psi = row("psi", 0), t.thrust = row("thrust", 0), t.flap = row("flap", 0);
-  t.flap_before = row("flap_before", 0), t.law = row("law", 0);
+  t.recording = {row("psi", 0), row("thrust", 0), row("flap", 0)};
+  t.before = {row("psi_before", 0), row("thrust_before", 0), row("flap_before", 0)};
+  t.law = row("law", 0);
   return t;
 }
 

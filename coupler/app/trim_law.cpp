@@ -1,5 +1,6 @@
 #include "trim_law.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -21,13 +22,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 class MomentTrimLaw : public coupling::TrimLaw {
  public:
   MomentTrimLaw(const config::Case& c, const flow::TrimControls& start)
-      : target_(flow_driver::trim_settings_of(c).target),
-        controller_(flow_driver::trim_settings_of(c), flow_driver::trim_jacobian_of(c), start),
+      : settings_(flow_driver::trim_settings_of(c)),
+        controller_(settings_, flow_driver::trim_jacobian_of(c), start),
         blades_(c.rotor().blades()) {}
 
-  coupling::TrimUpdate update(const std::vector<double>& psi, const std::vector<double>& thrust,
-                              const std::vector<double>& flap_moment) override {
-    const flow::TrimLoads l = flow::revolution_trim_loads(psi, thrust, flap_moment, blades_);
+  coupling::TrimUpdate update(const coupling::TrimRevolution& r) override {
+    const flow::TrimLoads l = loads(r);
     coupling::TrimUpdate u;
     u.trimmed = controller_.update(l);
     const flow::TrimControls& c = controller_.controls();
@@ -37,10 +37,20 @@ class MomentTrimLaw : public coupling::TrimLaw {
         line, sizeof line,
         "rotor thrust %.1f N (target %.1f), flap moment 1c %.2f 1s %.2f N m: %s theta0 %.3f, theta1c "
         "%.3f, theta1s %.3f deg",
-        l.thrust, target_.thrust, l.flap_1c, l.flap_1s, u.trimmed ? "trimmed at" : "next", c.theta0 / kDeg,
-        c.theta1c / kDeg, c.theta1s / kDeg);
+        l.thrust, settings_.target.thrust, l.flap_1c, l.flap_1s, u.trimmed ? "trimmed at" : "next",
+        c.theta0 / kDeg, c.theta1c / kDeg, c.theta1s / kDeg);
     u.report = line;
     return u;
+  }
+
+  // Settled when the trimmed loads themselves repeat within the trim's tolerances: the judged loads then
+  // carry less noise than the trim accepts (a lightly damped lag mode ringing after a change, say).
+  [[nodiscard]] bool repeats(const coupling::TrimRevolution& before,
+                             const coupling::TrimRevolution& now) const override {
+    const flow::TrimLoads a = loads(before), b = loads(now);
+    return std::abs(b.thrust - a.thrust) <= settings_.thrust_tolerance &&
+           std::abs(b.flap_1c - a.flap_1c) <= settings_.moment_tolerance &&
+           std::abs(b.flap_1s - a.flap_1s) <= settings_.moment_tolerance;
   }
 
   // The controller's state, flattened: sensitivity (9, row by row), controls, start, error, base (3
@@ -72,8 +82,12 @@ class MomentTrimLaw : public coupling::TrimLaw {
   }
 
  private:
+  flow::TrimLoads loads(const coupling::TrimRevolution& r) const {
+    return flow::revolution_trim_loads(r.psi, r.thrust, r.flap_moment, blades_);
+  }
+
   static constexpr std::size_t kStateSize = 9 + 4 * 3 + 3;
-  flow::TrimLoads target_;
+  flow::TrimSettings settings_;
   flow::TrimController controller_;
   int blades_;
 };

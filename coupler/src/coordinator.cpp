@@ -117,18 +117,20 @@ Coordinator::Coordinator(Transport& transport, CouplingSettings settings, Coordi
 }
 
 TrimState Coordinator::trim_state() const {
-  return {from_,     to_,          psi_change_, trimmed_,          trim_waited_,
-          trim_psi_, trim_thrust_, trim_flap_,  trim_flap_before_, s_.trim->save()};
+  return {from_, to_, psi_change_, trimmed_, trim_waited_, recording_, before_, s_.trim->save()};
 }
 
 void Coordinator::restore_trim(const TrimState& t) {
-  const std::size_t n = t.psi.size();
-  if (t.thrust.size() != n || t.flap.size() != n || n >= static_cast<std::size_t>(s_.steps_per_revolution) ||
-      (!t.flap_before.empty() && t.flap_before.size() != static_cast<std::size_t>(s_.steps_per_revolution)))
+  const auto whole = static_cast<std::size_t>(s_.steps_per_revolution);
+  const auto consistent = [](const TrimRevolution& r) {
+    return r.thrust.size() == r.size() && r.flap_moment.size() == r.size();
+  };
+  if (!consistent(t.recording) || !consistent(t.before) || t.recording.size() >= whole ||
+      (t.before.size() != 0 && t.before.size() != whole))
     throw std::invalid_argument("trim checkpoint: its revolution record does not fit " +
                                 std::to_string(s_.steps_per_revolution) + " steps per revolution");
   from_ = t.from, to_ = t.to, psi_change_ = t.psi_change, trimmed_ = t.trimmed, trim_waited_ = t.waited;
-  trim_psi_ = t.psi, trim_thrust_ = t.thrust, trim_flap_ = t.flap, trim_flap_before_ = t.flap_before;
+  recording_ = t.recording, before_ = t.before;
   s_.trim->restore(t.law);
 }
 
@@ -273,16 +275,16 @@ bool Coordinator::trim_step(std::int64_t n, const BladeLoads& f) {
   if (ramp(n) < 1 || psi <= psi_change_ + s_.control_ramp_rad) return trimmed_;
   std::vector<double> rfz(f.fz.size());
   for (std::size_t i = 0; i < rfz.size(); ++i) rfz[i] = f.r_m[i] * f.fz[i];
-  trim_psi_.push_back(psi);
-  trim_thrust_.push_back(trapezoid(f.r_m, f.fz));
-  trim_flap_.push_back(trapezoid(f.r_m, rfz));
-  if (trim_psi_.size() < static_cast<std::size_t>(s_.steps_per_revolution)) return trimmed_;
+  recording_.psi.push_back(psi);
+  recording_.thrust.push_back(trapezoid(f.r_m, f.fz));
+  recording_.flap_moment.push_back(trapezoid(f.r_m, rfz));
+  if (recording_.size() < static_cast<std::size_t>(s_.steps_per_revolution)) return trimmed_;
   if (!settled_revolution()) {
-    trim_flap_before_ = trim_flap_;
-    trim_psi_.clear(), trim_thrust_.clear(), trim_flap_.clear();
+    before_ = std::move(recording_);
+    recording_.clear();
     return trimmed_;
   }
-  const TrimUpdate u = s_.trim->update(trim_psi_, trim_thrust_, trim_flap_);
+  const TrimUpdate u = s_.trim->update(recording_);
   trimmed_ = u.trimmed;
   if (!u.trimmed) {
     from_ = controls_at(psi);
@@ -290,20 +292,14 @@ bool Coordinator::trim_step(std::int64_t n, const BladeLoads& f) {
     psi_change_ = psi;
   }
   if (observer_) observer_->on_message("trim after step " + std::to_string(n) + ": " + u.report);
-  trim_psi_.clear(), trim_thrust_.clear(), trim_flap_.clear(), trim_flap_before_.clear();
+  recording_.clear(), before_.clear();
   trim_waited_ = 0;
   return trimmed_;
 }
 
 bool Coordinator::settled_revolution() {
   if (++trim_waited_ >= s_.trim_max_wait) return true;
-  if (trim_flap_before_.size() != trim_flap_.size()) return false;
-  double change = 0, peak = 0;
-  for (std::size_t i = 0; i < trim_flap_.size(); ++i) {
-    change = std::max(change, std::abs(trim_flap_[i] - trim_flap_before_[i]));
-    peak = std::max(peak, std::abs(trim_flap_[i]));
-  }
-  return change <= s_.trim_settle_tolerance * peak;
+  return before_.size() == recording_.size() && s_.trim->repeats(before_, recording_);
 }
 
 double Coordinator::ramp(std::int64_t n) const {

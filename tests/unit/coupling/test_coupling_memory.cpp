@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -465,13 +466,16 @@ struct DiagonalTrimLaw : TrimLaw {
   int blades = 2;
   PitchControls now;
   std::vector<PitchControls> history;  ///< the controls of every update
-  TrimUpdate update(const std::vector<double>& psi, const std::vector<double>& thrust,
-                    const std::vector<double>& flap) override {
+  std::array<double, 3> loads(const TrimRevolution& r) const {
     double t = 0, m1c = 0, m1s = 0;
-    const double n = static_cast<double>(psi.size());
-    for (std::size_t i = 0; i < psi.size(); ++i)
-      t += blades * thrust[i] / n, m1c += 2 * flap[i] * std::cos(psi[i]) / n,
-          m1s += 2 * flap[i] * std::sin(psi[i]) / n;
+    const double n = static_cast<double>(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i)
+      t += blades * r.thrust[i] / n, m1c += 2 * r.flap_moment[i] * std::cos(r.psi[i]) / n,
+          m1s += 2 * r.flap_moment[i] * std::sin(r.psi[i]) / n;
+    return {t, m1c, m1s};
+  }
+  TrimUpdate update(const TrimRevolution& r) override {
+    const auto [t, m1c, m1s] = loads(r);
     TrimUpdate u;
     u.trimmed = std::abs(t - target) <= tol_t && std::abs(m1c) <= tol_m && std::abs(m1s) <= tol_m;
     u.report = "thrust " + std::to_string(t) + " N";
@@ -479,6 +483,10 @@ struct DiagonalTrimLaw : TrimLaw {
     u.next = now;
     history.push_back(now);
     return u;
+  }
+  bool repeats(const TrimRevolution& before, const TrimRevolution& r) const override {
+    const auto a = loads(before), b = loads(r);
+    return std::abs(b[0] - a[0]) <= tol_t && std::abs(b[1] - a[1]) <= tol_m && std::abs(b[2] - a[2]) <= tol_m;
   }
   std::vector<double> save() const override { return {now.theta0, now.theta1c, now.theta1s}; }
   void restore(const std::vector<double>& v) override {
@@ -574,7 +582,7 @@ TEST(CouplingMemory, TrimmedRunRestartsMidTrimAndRepeatsTheUninterruptedRun) {
   ASSERT_EQ(runs.coordinator.count(72), 1u);
   const auto& state = runs.coordinator.at(72).trim;
   ASSERT_TRUE(state) << "a trimmed run's checkpoint holds its trim state";
-  EXPECT_FALSE(state->psi.empty()) << "the checkpoint falls inside a recorded revolution";
+  EXPECT_NE(state->recording.size(), 0u) << "the checkpoint falls inside a recorded revolution";
   EXPECT_NE(a[71].controls.theta0, a[35].controls.theta0) << "the trim has moved the collective by then";
   const auto b = runs.run(p, "run-trim-restarted", 72, make_trim);
   ASSERT_EQ(b.size(), 108u);
@@ -599,6 +607,6 @@ TEST(CouplingMemory, TrimmedRunRestartsMidTrimAndRepeatsTheUninterruptedRun) {
   }
   // nor one whose revolution record is not of this run
   s.restart_state.trim = *state;
-  s.restart_state.trim->flap_before.assign(5, 0.0);
+  s.restart_state.trim->before.flap_moment.assign(5, 0.0);
   EXPECT_THROW(Coordinator(t, s), std::invalid_argument);
 }

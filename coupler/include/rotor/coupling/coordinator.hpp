@@ -24,16 +24,26 @@ struct TrimUpdate {
   std::string report;    ///< one line for the run log: the measured loads against the targets
 };
 
+/// One whole revolution of the blade's trim loads at steady controls: the blade azimuth at the end of
+/// each step [rad] and the blade's thrust int fz dr [N] and flap moment about the hub int r fz dr [N m]
+/// there.
+struct TrimRevolution {
+  std::vector<double> psi, thrust, flap_moment;
+  std::size_t size() const { return psi.size(); }
+  void clear() { psi.clear(), thrust.clear(), flap_moment.clear(); }
+};
+
 /// The trim of a coupled run (operating.trim): once per revolution, from the blade's loads at every step
 /// of it, the controls to move to next. Implemented outside the coupler (the moment trim of
 /// rotor/flow/trim.hpp), so the coordinator keeps no aerodynamic model of its own.
 class TrimLaw {
  public:
   virtual ~TrimLaw() = default;
-  /// One revolution at the present controls: the blade azimuth at the end of each step [rad], the
-  /// blade's thrust int fz dr [N] and flap moment about the hub int r fz dr [N m] there.
-  virtual TrimUpdate update(const std::vector<double>& psi, const std::vector<double>& thrust,
-                            const std::vector<double>& flap_moment) = 0;
+  /// One revolution at the present controls, once it repeats the one before (repeats()).
+  virtual TrimUpdate update(const TrimRevolution& r) = 0;
+  /// Whether `now` repeats `before` closely enough to be judged: the blade's response to the last
+  /// change of the controls has settled as far as the trim can tell.
+  [[nodiscard]] virtual bool repeats(const TrimRevolution& before, const TrimRevolution& now) const = 0;
   /// The law's own state as numbers for the coordinator's checkpoint, and back: a restarted run's law
   /// goes on as the uninterrupted run's would.
   [[nodiscard]] virtual std::vector<double> save() const = 0;
@@ -47,9 +57,9 @@ struct TrimState {
   double psi_change = 0;   ///< ... from this rotor azimuth [rad] since the run's start
   bool trimmed = false;
   int waited = 0;  ///< steady revolutions judged since the last change
-  /// The steady revolution being recorded (azimuth [rad], blade thrust [N], flap moment [N m]) and the
-  /// flap moment of the one before it (the settling check).
-  std::vector<double> psi, thrust, flap, flap_before;
+  /// The steady revolution being recorded and the one before it (the settling check; empty after a
+  /// change).
+  TrimRevolution recording, before;
   std::vector<double> law;  ///< TrimLaw::save()
 };
 
@@ -96,10 +106,9 @@ struct CouplingSettings {
   std::shared_ptr<TrimLaw> trim;
   PitchControls start_controls;
   double control_ramp_rad = 1.5707963267948966;
-  /// A revolution is judged once the blade's flap moment repeats the steady revolution before it within
-  /// this fraction of its peak (an elastic blade's response to a change takes revolutions to settle),
-  /// or after trim_max_wait revolutions at steady controls.
-  double trim_settle_tolerance = 0.02;
+  /// A revolution is judged once it repeats the steady revolution before it (TrimLaw::repeats: an elastic
+  /// blade's response to a change takes revolutions to settle), or after trim_max_wait revolutions at
+  /// steady controls.
   int trim_max_wait = 6;
   Duration timeout = Duration(60000);  ///< for every answer of a participant
   std::string case_name;
@@ -216,7 +225,7 @@ class Coordinator {
   PitchControls step_controls_, from_, to_;
   double psi_change_ = 0;
   bool trimmed_ = false;
-  std::vector<double> trim_psi_, trim_thrust_, trim_flap_, trim_flap_before_;
+  TrimRevolution recording_, before_;
   int trim_waited_ = 0;  // steady revolutions since the last change
 };
 
