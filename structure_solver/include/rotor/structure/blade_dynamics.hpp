@@ -96,6 +96,8 @@ class BladeDynamics {
   /// never given a pitch keeps the definition's collective and the incremental steps. The damping keeps
   /// its Rayleigh coefficients. Failure (equilibrium or factorisation at that pitch) leaves the blade as
   /// it was and is returned with message().
+  /// @throws std::invalid_argument for a pitch or acceleration that is not finite, or a pitch beyond
+  /// +-90 deg.
   Status set_pitch(const PitchMotion& p);
   /// The pitch of the present operator [rad].
   double pitch() const { return model_.definition().collective; }
