@@ -66,14 +66,14 @@ TEST(BladeElementTrim, CoupledForwardFlightReachesTheThrustWithoutOnceARevolutio
   // the commanded controls are continuous (ramped): no step moves the collective by more than 0.2 deg
   for (std::size_t i = 1; i < h.size(); ++i) EXPECT_LT(std::abs(h[i][22] - h[i - 1][22]), 0.2) << "row " << i;
 
-  // Restarted from its checkpoint of revolution 10 (the trim measuring the sensitivity has made its
-  // Newton steps, not yet trimmed), the run goes on as the uninterrupted one: the same history to the bit.
+  // Restarted from its checkpoint of revolution 10 (the trim still measuring the sensitivity, a steady
+  // revolution half recorded), the run goes on as the uninterrupted one: the same history to the bit.
   const auto restarted = dir / "restarted";
   fs::copy(dir / "run", restarted, fs::copy_options::recursive);
   std::ofstream(restarted / "checkpoints.csv") << "step\n900\n1800\n";
   auto q =
       start({bin("rotor-run"), std::string(ROTOR_SOURCE_DIR) + "/cases/mr1_forward_trim_blade_element.pbtxt",
-             "--out", restarted.string(), "--no-plot", "--restart"},
+             "--out", restarted.string(), "--restart"},
             (dir / "restarted.log").string());
   ASSERT_TRUE(q.wait(std::chrono::seconds(150)));
   ASSERT_EQ(q.exit_code(), 0) << q.stderr_text();
@@ -86,4 +86,6 @@ TEST(BladeElementTrim, CoupledForwardFlightReachesTheThrustWithoutOnceARevolutio
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   EXPECT_EQ(text(restarted / "history.csv"), text(dir / "run/history.csv"));
+  // its plots include the commanded controls (scripts/plot_history.py's trim panel)
+  EXPECT_TRUE(is_png(restarted / "history.png")) << q.stderr_text();
 }
