@@ -154,12 +154,15 @@ void TrimController::restore(const State& s) {
   if (s.measured < 0 || s.measured > 3 || s.updates < 0 || s.updates < s.measured)
     throw std::invalid_argument("trim state: " + std::to_string(s.measured) + " measured columns after " +
                                 std::to_string(s.updates) + " updates is not a state of this trim");
-  // The steps use the state's sensitivity once it is in use: the model's, or a completed measurement;
-  // a measurement that came out singular left the model's inverse in use, as it does here.
+  // The steps use the state's sensitivity once it is in use: the model's, or a completed measurement.
+  // While measuring, and after a measurement that came out singular, the model's inverse (this
+  // controller's own) stays in use, as in the uninterrupted run.
   std::array<std::array<double, 3>, 3> inv = inverse_;
-  const bool measured = s_.measure_sensitivity && s.measured == 3;
-  if ((measured || !s_.measure_sensitivity) && !invert(s.sensitivity, inv) && !measured)
-    throw std::invalid_argument("trim state: its sensitivity is singular");
+  if (!s_.measure_sensitivity) {
+    if (!invert(s.sensitivity, inv)) throw std::invalid_argument("trim state: its sensitivity is singular");
+  } else if (s.measured == 3) {
+    invert(s.sensitivity, inv);
+  }
   j_ = s.sensitivity;
   inverse_ = inv;
   c_ = s.controls;
