@@ -86,7 +86,34 @@ flow::TrimSettings trim_settings_of(const config::Case& c) {
   ts.max_change = t.max_change_deg() * kDeg;
   ts.measure_sensitivity = t.sensitivity() == config::Trim::MEASURED;
   ts.measure_step = t.measure_step_deg() * kDeg;
+  ts.secant_update = t.secant_update();
   return ts;
+}
+
+std::optional<flow::FlapHinge> trim_flap_hinge_of(const config::Case& c) {
+  const config::Trim& t = c.operating().trim();
+  if (t.sensitivity() != config::Trim::FLAPPING_MODEL) return std::nullopt;
+  std::vector<double> rs, ms;
+  for (const auto& row : c.rotor().sections())
+    rs.push_back(row.radius()), ms.push_back(row.mass_per_length());
+  // midpoint sums of the mass's first and second moments about the hinge
+  const double e = c.rotor().root_radius(), length = c.rotor().radius() - e;
+  constexpr int kCells = 400;
+  double first = 0.0, second = 0.0;
+  for (int i = 0; i < kCells; ++i) {
+    const double s = (i + 0.5) * length / kCells, dm = interpolate(rs, ms, e + s) * length / kCells;
+    first += dm * s;
+    second += dm * s * s;
+  }
+  flow::FlapHinge h{e, 1.0, second};
+  if (t.has_flap_frequency_per_rev()) {
+    h.frequency = t.flap_frequency_per_rev();
+  } else {  // a hinged root (the validator requires the frequency of a clamped one)
+    const double omega = config::omega_rad_s(c);
+    h.frequency =
+        std::sqrt(1.0 + e * first / second + c.rotor().root().flap_spring() / (second * omega * omega));
+  }
+  return h;
 }
 
 flow::TrimJacobian trim_jacobian_of(const config::Case& c) {
@@ -97,7 +124,7 @@ flow::TrimJacobian trim_jacobian_of(const config::Case& c) {
   const double ct = trim_settings_of(c).target.thrust / disc_thrust_scale(c);
   const double lambda = momentum_inflow(ct, op.mu, op.shaft_tilt) - op.mu * std::tan(op.shaft_tilt);
   return flow::blade_element_trim_jacobian(geometry_of(c), op, atmosphere_of(c), section_polar(c), x, lambda,
-                                           {op.theta0, op.theta1c, op.theta1s});
+                                           {op.theta0, op.theta1c, op.theta1s}, 72, trim_flap_hinge_of(c));
 }
 
 }  // namespace rotor::flow_driver

@@ -3,6 +3,7 @@
 // them. The only code of rotor_aero's users that reads the protobuf case for it.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "rotor/config/case_file.hpp"
@@ -27,8 +28,14 @@ flow::AirfoilModel section_polar(const config::Case& c);
 /// the flap-moment harmonics, tolerance x thrust and tolerance x thrust x 0.75 R / N_b, relaxation and
 /// the step limit.
 flow::TrimSettings trim_settings_of(const config::Case& c);
-/// The sensitivity of the case's rigid blade-element rotor (root to tip, its polar) about the case's
-/// controls, in the uniform momentum (Glauert) inflow of the target thrust.
+/// operating.trim.sensitivity FLAPPING_MODEL's hinge: at rotor.root_radius, the inertia
+/// int m (r - e)^2 dr of rotor.sections' masses, and flap_frequency_per_rev, or for a HINGED root left
+/// without it nu^2 = 1 + e S / I + K / (I Omega^2) (S = int m (r - e) dr, K the flap spring). Empty for
+/// the other sensitivities.
+std::optional<flow::FlapHinge> trim_flap_hinge_of(const config::Case& c);
+/// The sensitivity of the case's blade-element rotor (root to tip, its polar; rigid, or flapping about
+/// trim_flap_hinge_of) about the case's controls, in the uniform momentum (Glauert) inflow of the
+/// target thrust.
 flow::TrimJacobian trim_jacobian_of(const config::Case& c);
 
 }  // namespace rotor::flow_driver

@@ -335,6 +335,24 @@ void check_mode(const Case& c, const Usage& usage, Collector& out) {
   check_naca4("flow.airfoil_2d.airfoil", c.flow().airfoil_2d().airfoil(), out);
 }
 
+/// operating.trim.sensitivity FLAPPING_MODEL: the flap inertia comes from the section masses, and a clamped
+/// blade's flap frequency from the case (a hinged one's follows from its hinge).
+void check_flapping_trim(const Case& c, Collector& out) {
+  const Trim& t = c.operating().trim();
+  if (t.sensitivity() != Trim::FLAPPING_MODEL) return;
+  const bool hinged = c.rotor().root().kind() == RootCondition::HINGED;
+  if (!t.has_flap_frequency_per_rev() && !hinged)
+    out.add(make_path("operating.trim.flap_frequency_per_rev"),
+            "is required by sensitivity FLAPPING_MODEL for a clamped (hingeless) blade",
+            "give the blade's first rotating flap frequency over the rotor speed (rotor-modes CASE --rpm X "
+            "prints flap1 [Hz]: divide it by X / 60), or use sensitivity MEASURED");
+  for (int i = 0; i < c.rotor().sections_size(); ++i)
+    if (!c.rotor().sections(i).has_mass_per_length())
+      out.add(make_path("rotor.sections[" + std::to_string(i) + "].mass_per_length"),
+              "is required by operating.trim.sensitivity FLAPPING_MODEL (the blade's flap inertia)",
+              "give the section's mass per length [kg/m], or use sensitivity MODEL or MEASURED");
+}
+
 /// operating.trim: forward flight with a thrust target. The coordinator trims a coupled run through the
 /// flow's response to the commanded controls, which the mock flow's tabulated loads do not have.
 void check_trim(const Case& c, const Usage& usage, Collector& out) {
@@ -350,6 +368,7 @@ void check_trim(const Case& c, const Usage& usage, Collector& out) {
   if (!(c.operating().advance_ratio() > 0))
     out.add(make_path("operating.trim"), "trims forward flight only (operating.advance_ratio is 0)",
             "remove operating.trim and set operating.collective_deg, or give an advance ratio");
+  check_flapping_trim(c, out);
 }
 
 void check_geometry(const Case& c, Collector& out, bool& geometry_ok, double& root, double& R) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "../coupling/process_runner.hpp"
+#include "rotor/config/case_file.hpp"
 
 using namespace rotor::testing;
 namespace fs = std::filesystem;
@@ -50,6 +51,28 @@ TEST(RotorModes, WritesFrequenciesComparisonAndFanDiagram) {
   EXPECT_EQ(cmp.size(), 10u);  // 5 modes x the 2 measured speeds asked for
   EXPECT_TRUE(is_png(dir / "fan.png"));
   EXPECT_TRUE(is_png(dir / "comparison.png"));
+}
+
+// The coupled MR-1 trim cases take their trim sensitivity from a flapping blade (operating.trim
+// FLAPPING_MODEL) whose flap frequency the case states: it must be the FE blade's own, as rotor-modes
+// gives it at the case's rotor speed and collective.
+TEST(RotorModes, TrimmedCasesStateTheFlapFrequencyOfTheirBlade) {
+  for (const char* name : {"mr1_forward_trim_blade_element", "mr1_forward_trim_coupled"}) {
+    const std::string path = std::string(ROTOR_SOURCE_DIR) + "/cases/" + name + ".pbtxt";
+    const auto c = rotor::config::load_case_file(path);
+    ASSERT_TRUE(c.ok()) << rotor::config::format_problems(c.problems);
+    const auto& trim = c.value->operating().trim();
+    ASSERT_EQ(trim.sensitivity(), rotor::config::Trim::FLAPPING_MODEL) << name;
+    const double rpm = c.value->operating().rpm();
+    const auto dir = temp_dir(std::string("rotor-modes-") + name);
+    auto p = start({bin("rotor-modes"), path, "--rpm", std::to_string(rpm), "--out", dir.string()},
+                   (dir / "log").string());
+    ASSERT_TRUE(p.wait(std::chrono::seconds(60)));
+    ASSERT_EQ(p.exit_code(), 0) << p.stderr_text();
+    const auto f = frequencies_at(dir / "frequencies.csv", rpm);
+    ASSERT_TRUE(f.count("flap1")) << name;
+    EXPECT_NEAR(trim.flap_frequency_per_rev(), f.at("flap1") / (rpm / 60.0), 2e-4) << name;
+  }
 }
 
 TEST(RotorModes, CoriolisOptionChangesLagOnlySlightly) {

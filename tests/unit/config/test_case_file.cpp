@@ -490,6 +490,33 @@ flow { grid { chordwise: 49 normal: 13 spanwise: 16 } }
   EXPECT_NE(p->message.find("mock flow"), std::string::npos) << p->message;
 }
 
+// sensitivity FLAPPING_MODEL needs the blade's flap frequency (unless a hinge gives it) and its section
+// masses: both missing in one case are reported together, each naming its field and a fix.
+TEST(ParseText, FlappingTrimModelNeedsTheFlapFrequencyAndTheMasses) {
+  const std::string text = R"(name: "trimmed"
+rotor { blades: 2 radius: 1.143 root_radius: 0.2 chord: 0.1905 sections { radius: 0.2 } sections { radius: 1.143 } }
+operating { rpm: 1250 advance_ratio: 0.2 collective_deg: 4 trim { thrust_n: 300 sensitivity: FLAPPING_MODEL } }
+flow { grid { chordwise: 49 normal: 13 spanwise: 16 } }
+)";
+  const rotor::config::Usage flow_only{false, true, false, false};
+  const auto bad = rotor::config::parse_case_text(text, "trim.pbtxt", &flow_only);
+  const auto* nu = find_problem(bad, "operating.trim.flap_frequency_per_rev", 3);
+  ASSERT_NE(nu, nullptr) << rotor::config::format_problems(bad.problems);
+  EXPECT_NE(nu->hint.find("rotor-modes"), std::string::npos) << nu->hint;
+  EXPECT_NE(find_problem(bad, "rotor.sections[0].mass_per_length", 2), nullptr)
+      << rotor::config::format_problems(bad.problems);
+  EXPECT_NE(find_problem(bad, "rotor.sections[1].mass_per_length", 2), nullptr)
+      << rotor::config::format_problems(bad.problems);
+  // a hinged blade's frequency follows from its hinge: only the masses are asked for
+  std::string hinged = text;
+  hinged.replace(hinged.find("sections { radius: 0.2 }"), 24,
+                 "root { kind: HINGED } sections { radius: 0.2 mass_per_length: 1 }");
+  hinged.replace(hinged.find("sections { radius: 1.143 }"), 26,
+                 "sections { radius: 1.143 mass_per_length: 1 }");
+  const auto ok = rotor::config::parse_case_text(hinged, "trim.pbtxt", &flow_only);
+  EXPECT_TRUE(ok.ok()) << rotor::config::format_problems(ok.problems);
+}
+
 // The trimmed MR-1 forward-flight case is a flow-only case (rotor-flow).
 TEST(ReferenceCases, TrimmedForwardFlightIsAFlowOnlyCase) {
   const rotor::config::Usage flow_only{false, true, false, false};

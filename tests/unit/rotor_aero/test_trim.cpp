@@ -63,6 +63,46 @@ TEST(Trim, BladeElementSensitivityMatchesTheClosedFormOfARigidBlade) {
   }
 }
 
+// A blade flapping about a hinge at the hub (e = 0) with flap frequency nu, in hover without inflow:
+// with k = nu^2 - 1 and q = gamma / 8 (Lock number gamma = rho a c R^4 / I_beta) the first harmonics
+// balance as k beta_1c = q (theta_1c - beta_1s), k beta_1s = q (theta_1s + beta_1c), and the hub moment
+// is I_beta Omega^2 k beta_1. So dM_1/dtheta_1 is the stiff blade's I Omega^2 q turned by
+// atan(q / k) and scaled by k / sqrt(k^2 + q^2): a soft blade tilts its tip path instead. Narrow chord
+// as above (the cyclic's pitch-rate lift), no drag (it would tilt the lift of a flapping section).
+TEST(Trim, FlappingBladeSensitivityMatchesTheClosedFormOfASpringHingedBlade) {
+  RotorGeometry g;
+  g.blade_count = 3;
+  g.radius = 2.0;
+  g.chord = 0.02;
+  OperatingState op;
+  op.omega = 20.0;
+  AirfoilModel a;
+  a.correction = CompressibilityCorrection::kNone;
+  a.cd0 = a.drag_k = 0.0;
+  const Atmosphere air;
+  std::vector<double> x;
+  for (int i = 0; i <= 400; ++i) x.push_back(i / 400.0);
+  const double R = g.radius, gamma = 8.0, nu = 1.15;
+  const FlapHinge hinge{0.0, nu, air.density * a.lift_slope * g.chord * std::pow(R, 4) / gamma};
+  const TrimJacobian j = blade_element_trim_jacobian(g, op, air, a, x, 0.0, {1 * kDeg, 0.0, 0.0}, 72, hinge);
+  const double k = nu * nu - 1.0, q = gamma / 8.0, stiff = hinge.inertia * op.omega * op.omega * q;
+  const double scale = stiff * k / (k * k + q * q);
+  const double moments[2][2] = {{scale * k, -scale * q}, {scale * q, scale * k}};
+  for (int row = 1; row < 3; ++row)
+    for (int col = 1; col < 3; ++col)
+      EXPECT_NEAR(j[row][col], moments[row - 1][col - 1], 0.01 * std::hypot(scale * k, scale * q))
+          << "row " << row << ", column " << col;
+  // the tip path tilts: 0.31 of the stiff blade's moment is left, turned by 72 deg
+  EXPECT_NEAR(std::atan2(j[2][1], j[1][1]) / kDeg, std::atan(q / k) / kDeg, 0.5);
+  // hover: the mean coning leaves the thrust per collective alone, and the cyclic moves no thrust
+  const TrimJacobian rigid = blade_element_trim_jacobian(g, op, air, a, x, 0.0, {1 * kDeg, 0.0, 0.0});
+  EXPECT_NEAR(j[0][0], rigid[0][0], 0.01 * rigid[0][0]);
+  EXPECT_NEAR(j[0][1], 0.0, 1e-3 * rigid[0][0]);
+  EXPECT_NEAR(j[0][2], 0.0, 1e-3 * rigid[0][0]);
+  EXPECT_THROW(blade_element_trim_loads(g, op, air, a, x, 0.0, {}, 72, FlapHinge{0.0, nu, 0.0}),
+               std::invalid_argument);
+}
+
 // The model sensitivity of the controller tests, and their settings: thrust 500 N, zero flap moments.
 const TrimJacobian kModel = {{{3000.0, 0.0, 400.0}, {0.0, 500.0, 0.0}, {300.0, 0.0, 600.0}}};
 TrimSettings plant_settings(double max_change_deg) {
@@ -145,6 +185,50 @@ TEST(Trim, MeasuredSensitivityTrimsAPlantTheModelGetsWrong) {
   const TrimLoads l = loads_at(trim.controls());
   EXPECT_NEAR(l.thrust, 500.0, 0.5);
   EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
+}
+
+// secant_update: each Newton step's measured response corrects the sensitivity (Broyden). The turned
+// plant, with a thrust response 0.6 of the model's besides (the CFD's against the blade-element model's),
+// sends the fixed iteration round in circles; the corrected one trims without measuring.
+TEST(Trim, SecantUpdateTrimsAPlantTheModelGetsWrong) {
+  TrimJacobian plant = turned_plant();
+  for (double& v : plant[0]) v *= 0.6;
+  const auto loads_at = linear_plant(plant);
+  TrimSettings set = plant_settings(10);
+  TrimController fixed(set, kModel, {});
+  for (int m = 0; m < 30; ++m) fixed.update(loads_at(fixed.controls()));
+  EXPECT_FALSE(fixed.converged());
+  set.secant_update = true;
+  TrimController trim(set, kModel, {});
+  int updates = 0;
+  while (!trim.update(loads_at(trim.controls())) && updates < 30) ++updates;
+  EXPECT_TRUE(trim.converged());
+  EXPECT_LE(updates, 8);
+  const TrimLoads l = loads_at(trim.controls());
+  EXPECT_NEAR(l.thrust, 500.0, 0.5);
+  EXPECT_NEAR(l.flap_1c, 0.0, 0.05);
+  EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
+}
+
+// A step whose predicted change of every load is below secant_signal tolerances does not touch the
+// sensitivity: near the trim point the judged loads' noise would be all it learnt.
+TEST(Trim, SmallStepsLeaveTheSensitivityAlone) {
+  const auto loads_at = linear_plant(turned_plant());
+  TrimSettings set = plant_settings(10);
+  set.secant_update = true;
+  set.thrust_tolerance = 25.0;  // the plant's start errors (420 N, 25 and 40 N m) are 17 tolerances or less
+  set.moment_tolerance = 2.5;
+  TrimController trim(set, kModel, {});
+  trim.update(loads_at(trim.controls()));
+  trim.update(loads_at(trim.controls()));
+  ASSERT_GE(trim.updates(), 2);
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) EXPECT_EQ(trim.sensitivity()[row][col], kModel[row][col]);
+  set.moment_tolerance = 1.0;  // the same first step, now 40 tolerances of M_1s
+  TrimController learning(set, kModel, {});
+  learning.update(loads_at(learning.controls()));
+  learning.update(loads_at(learning.controls()));
+  EXPECT_NE(learning.sensitivity()[1][1], kModel[1][1]);
 }
 
 // A restarted run's controller (TrimController::restore on a fresh one) goes on as the uninterrupted

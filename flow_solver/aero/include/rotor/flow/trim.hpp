@@ -15,6 +15,7 @@
 //                 M_1c > 0 at the rear. With three or more blades they are the hub's roll and pitch
 //                 moments (times N_b / 2); zero M_1c and M_1s is zero hub moment.
 #include <array>
+#include <optional>
 #include <span>
 
 #include "rotor/flow/rotor_kinematics.hpp"
@@ -43,18 +44,37 @@ using TrimJacobian = std::array<std::array<double, 3>, 3>;
 TrimLoads revolution_trim_loads(std::span<const double> psi, std::span<const double> blade_thrust,
                                 std::span<const double> flap_moment, int blades);
 
-/// A rigid blade-element rotor (geometry g, airfoil, air; speed and flight condition of op) at controls
-/// c, with uniform induced inflow lambda_i on Omega R (+ down through the disc): its revolution loads
-/// from `azimuths` equally spaced azimuths, the blade integrated over x_stations (r/R, increasing).
+/// The blade flapping as a rigid body about a hinge (or the equivalent hinge of a hingeless blade):
+/// I_beta (delta'' + nu^2 delta) = M_hinge(psi) / Omega^2 - I_beta beta_p, with delta the flap angle
+/// from the coned axis, ' = d/dpsi, and M_hinge the aerodynamic flap moment about the hinge. Its
+/// steady periodic first harmonics are what turn a cyclic's hub moment away from the rigid blade's: a
+/// soft blade (nu near 1) answers a cyclic mostly by tilting its tip path, with a hub moment
+/// (nu^2 - 1) I_beta Omega^2 delta_1 in place of the stiff blade's aerodynamic one.
+struct FlapHinge {
+  double radius = 0.0;     ///< e [m], hinge radius (a hingeless blade's clamp)
+  double frequency = 1.0;  ///< nu: the rotating first flap frequency / Omega [-], >= 1 for a positive spring
+  double inertia = 0.0;    ///< I_beta [kg m^2], flap inertia about the hinge, > 0
+};
+
+/// A blade-element rotor (geometry g, airfoil, air; speed and flight condition of op) at controls c,
+/// with uniform induced inflow lambda_i on Omega R (+ down through the disc): its revolution loads from
+/// `azimuths` equally spaced azimuths, the blade integrated over x_stations (r/R, increasing). The
+/// blade is rigid, or flaps about `flap` to its steady periodic first-harmonic response (mean and
+/// first harmonics of the flap equation balanced; the higher harmonics of the response left out;
+/// stations inboard of the hinge stay put).
+/// @throws std::invalid_argument on a flap hinge with no inertia, a frequency below 0.5 or a negative
+/// radius; std::runtime_error when the flapping does not converge.
 TrimLoads blade_element_trim_loads(const RotorGeometry& g, OperatingState op, const Atmosphere& air,
                                    const AirfoilModel& airfoil, std::span<const double> x_stations,
-                                   double lambda_i, const TrimControls& c, int azimuths = 72);
+                                   double lambda_i, const TrimControls& c, int azimuths = 72,
+                                   const std::optional<FlapHinge>& flap = std::nullopt);
 
 /// The sensitivity of that rotor about controls c: central differences of half-width 0.25 deg.
 TrimJacobian blade_element_trim_jacobian(const RotorGeometry& g, const OperatingState& op,
                                          const Atmosphere& air, const AirfoilModel& airfoil,
                                          std::span<const double> x_stations, double lambda_i,
-                                         const TrimControls& c, int azimuths = 72);
+                                         const TrimControls& c, int azimuths = 72,
+                                         const std::optional<FlapHinge>& flap = std::nullopt);
 
 struct TrimSettings {
   TrimLoads target;
@@ -68,6 +88,13 @@ struct TrimSettings {
   /// response to the cyclic away from the rigid blade's.
   bool measure_sensitivity = false;
   double measure_step = 0.0175;  ///< [rad] (1 deg)
+  /// Correct the sensitivity after each Newton step by the loads' response to it (Broyden's rank-one
+  /// update): the model's sensitivity is the blade-element rotor's, not the CFD's or the elastic blade's,
+  /// and a measured one goes stale along the trim. Only steps whose predicted change of some load is at
+  /// least secant_signal tolerances teach it: the loads a revolution judges carry noise of the order of
+  /// a tolerance (the settling test's share of it and an elastic blade's ringing).
+  bool secant_update = false;
+  double secant_signal = 20.0;
 };
 
 /// The trim iteration: one update per revolution's loads.
@@ -96,6 +123,9 @@ class TrimController {
     int measured = 0;       ///< sensitivity columns measured so far
     bool converged = false;
     int updates = 0;
+    TrimControls step;     ///< the last Newton step (secant_update)
+    TrimLoads before;      ///< the loads it was taken from
+    bool stepped = false;  ///< the last update was a Newton step
   };
   [[nodiscard]] State state() const;
   /// On a controller made with the run's settings and model sensitivity.
@@ -105,6 +135,7 @@ class TrimController {
 
  private:
   bool measuring(const TrimLoads& measured);
+  void learn(const TrimLoads& measured);
   TrimSettings s_;
   TrimJacobian j_;
   std::array<std::array<double, 3>, 3> inverse_{};
@@ -113,6 +144,9 @@ class TrimController {
   int measured_ = 0;  // sensitivity columns measured so far (measure_sensitivity)
   bool converged_ = false;
   int updates_ = 0;
+  TrimControls step_;  // the last Newton step and the loads it started from (secant_update)
+  TrimLoads before_;
+  bool stepped_ = false;
 };
 
 }  // namespace rotor::flow
