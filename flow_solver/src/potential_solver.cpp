@@ -286,10 +286,20 @@ void PotentialSolver::compute_cell_centres() {
   const Grid& g = g_;
   if (dims_ != 3) return;
   centres_.resize(g.size());
+  const auto s1 = static_cast<std::ptrdiff_t>(stride_[1]), s2 = static_cast<std::ptrdiff_t>(stride_[2]);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk - 1; ++k)
-    for (int j = -1; j < g.nj - 1; ++j)
-      for (int i = 0; i < g.ni - 1; ++i) centres_[g.idx(i, j, k)] = cell_centre(i, j, k);
+    for (int j = -1; j < g.nj - 1; ++j) {
+      const std::size_t n0 = g.idx(0, j, k);
+      const Vec3* __restrict x = &g.x[n0];
+      Vec3* __restrict c = &centres_[n0];
+      for (int i = 0; i < g.ni - 1; ++i) {  // cell_centre's sum, in its order
+        const Vec3* p = x + i;
+        Vec3 sum{};
+        for (const std::ptrdiff_t o : {std::ptrdiff_t{0}, s1, s2, s1 + s2}) sum += p[o], sum += p[o + 1];
+        c[i] = 0.125 * sum;
+      }
+    }
 }
 
 // Face metrics of the d-faces of row (j, k). The face's area vector closes the node's cell: the dual
@@ -335,66 +345,86 @@ void PotentialSolver::face_metrics_row(int d, int j, int k) {
   detail::face_metrics_span(d, row, iend - 1, iend, false);
 }
 
+// Frame and grid volume fluxes of the d-faces of row (j, k): wf = S . V_frame(face centre), wg = S . the
+// face's mean grid velocity, w their sum. Rows of pointers, so the loop streams (it was a tenth of a
+// moving-grid step as an (i, j, k) loop); the arithmetic is that of the Vec3 form.
+void PotentialSolver::frame_flux_row(int d, int j, int k) {
+  const Grid& g = g_;
+  const std::size_t n0 = g.idx(0, j, k);
+  const auto s = static_cast<std::ptrdiff_t>(stride_[d]);
+  const Vec3* __restrict x = &g.x[n0];
+  const Vec3* __restrict xd = &g.xdot[n0];
+  const Vec3* __restrict S = &f_[d].area[n0];
+  double* __restrict wf = &frame_flux_[d][n0];
+  double* __restrict wg = &f_[d].wg[n0];
+  double* __restrict w = &f_[d].w[n0];
+  const FrameMotion frame = frame_;
+  const int iend = g.ni - (d == 0 ? 1 : 0);
+  for (int i = 0; i < iend; ++i) {
+    const Vec3 xm = 0.5 * (x[i] + x[i + s]);
+    wf[i] = dot(S[i], frame.at(xm));
+    wg[i] = dot(S[i], 0.5 * (xd[i] + xd[i + s]));
+    w[i] = wf[i] + wg[i];
+  }
+}
+
+// Discrete divergences of the frame and grid fluxes at the solved nodes of row (j, k), with the stencil
+// of the mass flux (wall reflection in eta).
+void PotentialSolver::frame_divergence_row(int j, int k) {
+  const Grid& g = g_;
+  const NodeArray(&wf)[3] = frame_flux_;
+  for (int i = 0; i < g.ni; ++i) {
+    if (!solved(i, j, k)) continue;
+    const std::size_t n = g.idx(i, j, k);
+    const bool wall = j == 0 && g.jmin[g.sidx(i, k)] == JminType::Wall;
+    double df = 0, dg = 0;
+    for (int d = 0; d < dims_; ++d) {
+      const std::size_t m = n - stride_[d];
+      if (d == 1 && wall) {
+        // Half cell on the wall: the wall face is part of the closed cell. Its frame and grid
+        // fluxes must be included, or the correction re-injects the onset flow through the
+        // body (the wall becomes transparent to V_f; this was the zero-lift bug).
+        const Vec3 S1 = wall_face_area(i, k);
+        df += 2 * (wf[d][n] - dot(S1, frame_.at(g.x[n])));
+        dg += 2 * (f_[d].wg[n] - dot(S1, g.xdot[n]));
+      } else {
+        df += wf[d][n] - wf[d][m];
+        dg += f_[d].wg[n] - f_[d].wg[m];
+      }
+    }
+    div_frame_[n] = df;
+    div_grid_[n] = dg;
+  }
+}
+
 void PotentialSolver::compute_frame_terms() {
   ScopedTimer timer(times_.metrics);
   const Grid& g = g_;
   const std::size_t N = g.size();
-  NodeArray(&wf)[3] = frame_flux_;
   for (int d = 0; d < 3; ++d) {
     Faces& F = f_[d];
     F.w.resize(N);  // as in compute_metrics: unwritten entries keep the zeros of the first resize
     F.wg.resize(N);
-    wf[d].resize(N);
+    frame_flux_[d].resize(N);
     if (d == 2 && dims_ == 2) continue;
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
-      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j)
-        for (int i = 0; i < g.ni - (d == 0 ? 1 : 0); ++i) {
-          const std::size_t n = g.idx(i, j, k);
-          const std::size_t e = g.idx(i + (d == 0), j + (d == 1), k + (d == 2));
-          const Vec3& S = F.area[n];
-          const Vec3 xm = 0.5 * (g.x[n] + g.x[e]);
-          wf[d][n] = dot(S, frame_.at(xm));
-          F.wg[n] = dot(S, 0.5 * (g.xdot[n] + g.xdot[e]));
-          F.w[n] = wf[d][n] + F.wg[n];
-        }
+      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j) frame_flux_row(d, j, k);
   }
-  // Discrete divergences with the same stencil as the mass flux (wall reflection in eta).
   div_frame_.resize(N);  // written at the solved nodes only, zero elsewhere from the first resize
   div_grid_.resize(N);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k)
-    for (int j = 0; j < g.nj; ++j)
-      for (int i = 0; i < g.ni; ++i) {
-        if (!solved(i, j, k)) continue;
-        const std::size_t n = g.idx(i, j, k);
-        const bool wall = j == 0 && g.jmin[g.sidx(i, k)] == JminType::Wall;
-        double df = 0, dg = 0;
-        for (int d = 0; d < dims_; ++d) {
-          const std::size_t m = g.idx(i - (d == 0), j - (d == 1), k - (d == 2));
-          if (d == 1 && wall) {
-            // Half cell on the wall: the wall face is part of the closed cell. Its frame and grid
-            // fluxes must be included, or the correction re-injects the onset flow through the
-            // body (the wall becomes transparent to V_f; this was the zero-lift bug).
-            const Vec3 S1 = wall_face_area(i, k);
-            df += 2 * (wf[d][n] - dot(S1, frame_.at(g.x[n])));
-            dg += 2 * (f_[d].wg[n] - dot(S1, g.xdot[n]));
-          } else {
-            df += wf[d][n] - wf[d][m];
-            dg += f_[d].wg[n] - f_[d].wg[m];
-          }
-        }
-        div_frame_[n] = df;
-        div_grid_[n] = dg;
-      }
+    for (int j = 0; j < g.nj; ++j) frame_divergence_row(j, k);
   compute_far_field_geometry();
   // Node frame and grid velocities in staggered storage for the density kernel, which streams them
   // with the solver's arrays (the Grid's own arrays are not staggered: node_array.hpp).
   node_vf_.resize(N);
   node_xdot_.resize(N);
+  const FrameMotion frame = frame_;
 #pragma omp parallel for schedule(static)
   for (std::size_t n = 0; n < N; ++n) {
-    node_vf_[n] = frame_.at(g.x[n]);
+    node_vf_[n] = frame.at(g.x[n]);
     node_xdot_[n] = g.xdot[n];
   }
 }

@@ -242,6 +242,8 @@ class PotentialSolver {
   static void each_level(Solver& self, State& s, F f);
   void compute_metrics();
   void compute_frame_terms();
+  void frame_flux_row(int d, int j, int k);
+  void frame_divergence_row(int j, int k);
   Vec3 cell_centre(int i, int j, int k) const;
   void compute_cell_centres();
   Vec3 wall_face_area(int i, int k) const;
