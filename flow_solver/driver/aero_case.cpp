@@ -116,7 +116,7 @@ std::optional<flow::FlapHinge> trim_flap_hinge_of(const config::Case& c) {
   return h;
 }
 
-flow::TrimJacobian trim_jacobian_of(const config::Case& c) {
+flow::TrimJacobian trim_jacobian_of(const config::Case& c, TrimBlade blade) {
   std::vector<double> x;
   const double x0 = c.rotor().root_radius() / c.rotor().radius();
   for (int i = 0; i <= 40; ++i) x.push_back(x0 + (1.0 - x0) * i / 40.0);
@@ -124,7 +124,8 @@ flow::TrimJacobian trim_jacobian_of(const config::Case& c) {
   const double ct = trim_settings_of(c).target.thrust / disc_thrust_scale(c);
   const double lambda = momentum_inflow(ct, op.mu, op.shaft_tilt) - op.mu * std::tan(op.shaft_tilt);
   return flow::blade_element_trim_jacobian(geometry_of(c), op, atmosphere_of(c), section_polar(c), x, lambda,
-                                           {op.theta0, op.theta1c, op.theta1s}, 72, trim_flap_hinge_of(c));
+                                           {op.theta0, op.theta1c, op.theta1s}, 72,
+                                           blade == TrimBlade::kRigid ? std::nullopt : trim_flap_hinge_of(c));
 }
 
 }  // namespace rotor::flow_driver

@@ -33,9 +33,11 @@ flow::TrimSettings trim_settings_of(const config::Case& c);
 /// without it nu^2 = 1 + e S / I + K / (I Omega^2) (S = int m (r - e) dr, K the flap spring). Empty for
 /// the other sensitivities.
 std::optional<flow::FlapHinge> trim_flap_hinge_of(const config::Case& c);
-/// The sensitivity of the case's blade-element rotor (root to tip, its polar; rigid, or flapping about
-/// trim_flap_hinge_of) about the case's controls, in the uniform momentum (Glauert) inflow of the
-/// target thrust.
-flow::TrimJacobian trim_jacobian_of(const config::Case& c);
+enum class TrimBlade { kCase, kRigid };
+/// The sensitivity of the case's blade-element rotor (root to tip, its polar) about the case's
+/// controls, in the uniform momentum (Glauert) inflow of the target thrust. The blade flaps about
+/// trim_flap_hinge_of when the case asks for FLAPPING_MODEL, unless `blade` is kRigid (rotor-flow's
+/// own blade).
+flow::TrimJacobian trim_jacobian_of(const config::Case& c, TrimBlade blade = TrimBlade::kCase);
 
 }  // namespace rotor::flow_driver

@@ -370,9 +370,10 @@ RotorSetup rotor_setup(const config::Case& c) {
   s.wake.relaxation = pw.relaxation();
   s.wake.max_updates = pw.max_updates();
   s.spec.twist = pitch_of(c);
+  // rotor-flow's blade is rigid: a coupled case's FLAPPING_MODEL is the elastic blade's, not its own
   if (c.operating().has_trim() && s.advance_ratio > 0)
-    s.trim =
-        RotorSetup::Trim{trim_settings_of(c), trim_jacobian_of(c), c.operating().trim().max_revolutions()};
+    s.trim = RotorSetup::Trim{trim_settings_of(c), trim_jacobian_of(c, TrimBlade::kRigid),
+                              c.operating().trim().max_revolutions()};
 
   s.options.far_field = far_field_of(n);
   s.options.step_method = flow::StepMethod::AF;

@@ -97,11 +97,15 @@ TEST(BladeElementTrim, FlappingModelSensitivityIsTheCoupledRotorsMeasuredOne) {
       EXPECT_NEAR(per_deg, measured[row][col], 0.15 * scale) << names[row] << ", control " << col;
     }
   }
-  // the flap moment's answer to the lateral cyclic, turned from it by the flapping
+  // the flap moment's answer to the lateral cyclic, turned from it by the flapping; the rigid blade's
+  // (rotor-flow's own model) answers in phase with the cyclic
   const double turn_model = std::atan2(model[2][1], model[1][1]),
                turn = std::atan2(measured[2][1], measured[1][1]);
   EXPECT_GT(turn, 45 * M_PI / 180);
   EXPECT_NEAR(turn_model, turn, 5 * M_PI / 180);
+  const rotor::flow::TrimJacobian rigid =
+      rotor::flow_driver::trim_jacobian_of(*flapping.value, rotor::flow_driver::TrimBlade::kRigid);
+  EXPECT_LT(std::abs(std::atan2(rigid[2][1], rigid[1][1])), 10 * M_PI / 180);
 }
 
 TEST(BladeElementTrim, CoupledForwardFlightReachesTheThrustWithoutOnceARevolutionFlapping) {
