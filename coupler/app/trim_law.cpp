@@ -1,5 +1,6 @@
 #include "trim_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -51,18 +52,28 @@ class MomentTrimLaw : public coupling::TrimLaw {
     return u;
   }
 
-  // Settled when the trimmed loads repeat within a quarter of the trim's tolerances from one revolution
-  // to the next. The elastic blade's lightly damped lag mode rings after each control change and decays
-  // by about 0.83 per revolution (1.6 % damping at 1.9/rev on MR-1), so what is still to come is some
-  // five times the last change: a whole tolerance of change left the last small updates of the BE trim
-  // judging loads still 20-30 N m from settled, circling the trim point and falling out of it again.
+  // Settled when the trimmed loads repeat from one revolution to the next within a quarter of the trim's
+  // tolerances, or within a twentieth of the loads' present error when that is more (far from the trim
+  // the next step needs no finer loads than its own error: an inexact Newton step; the measuring updates
+  // of sensitivity MEASURED keep the quarter of the tolerances). The elastic blade's
+  // lightly damped lag mode rings after each control change and decays by about 0.83 per revolution (1.6
+  // % damping at 1.9/rev on MR-1), so what is still to come is some five times the last change: a whole
+  // tolerance of change left the last small updates of the BE trim judging loads still 20-30 N m from
+  // settled, circling the trim point and falling out of it again.
   [[nodiscard]] bool repeats(const coupling::TrimRevolution& before,
                              const coupling::TrimRevolution& now) const override {
     constexpr double kShare = 0.25;
+    // a measured sensitivity's differences need the settled loads whatever the error
+    const bool measuring = settings_.measure_sensitivity && controller_.state().measured < 3;
+    const double error_share = measuring ? 0.0 : 0.05;
     const flow::TrimLoads a = loads(before), b = loads(now);
-    return std::abs(b.thrust - a.thrust) <= kShare * settings_.thrust_tolerance &&
-           std::abs(b.flap_1c - a.flap_1c) <= kShare * settings_.moment_tolerance &&
-           std::abs(b.flap_1s - a.flap_1s) <= kShare * settings_.moment_tolerance;
+    const flow::TrimLoads& t = settings_.target;
+    const double thrust =
+        std::max(kShare * settings_.thrust_tolerance, error_share * std::abs(b.thrust - t.thrust));
+    const double moment = std::max(kShare * settings_.moment_tolerance,
+                                   error_share * std::hypot(b.flap_1c - t.flap_1c, b.flap_1s - t.flap_1s));
+    return std::abs(b.thrust - a.thrust) <= thrust && std::abs(b.flap_1c - a.flap_1c) <= moment &&
+           std::abs(b.flap_1s - a.flap_1s) <= moment;
   }
 
   // The controller's state, flattened: sensitivity (9, row by row), controls, start, error, base (3
