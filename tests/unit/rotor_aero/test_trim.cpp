@@ -35,19 +35,28 @@ TEST(Trim, RevolutionLoadsAreTheMeanThrustAndTheFirstFlapHarmonics) {
 // the other three zero. The blade-element model adds the cyclic's pitch-rate lift (c / 2r relative),
 // made small here by a narrow chord (c / R = 0.01), and its stall, drag and reverse flow, which small
 // angles and no inflow keep out.
-TEST(Trim, BladeElementSensitivityMatchesTheClosedFormOfARigidBlade) {
+// The narrow three-bladed rotor of the closed-form tests: R 2 m, c / R 0.01, M_tip 0.12, incompressible
+// lift, stations from the hub to the tip.
+struct NarrowRotor {
   RotorGeometry g;
-  g.blade_count = 3;
-  g.radius = 2.0;
-  g.chord = 0.02;
   OperatingState op;
-  op.omega = 20.0;  // M_tip 0.12
-  op.mu = 0.2;
   AirfoilModel a;
-  a.correction = CompressibilityCorrection::kNone;
-  const Atmosphere air;
+  Atmosphere air;
   std::vector<double> x;
-  for (int i = 0; i <= 400; ++i) x.push_back(i / 400.0);
+  NarrowRotor() {
+    g.blade_count = 3;
+    g.radius = 2.0;
+    g.chord = 0.02;
+    op.omega = 20.0;
+    a.correction = CompressibilityCorrection::kNone;
+    for (int i = 0; i <= 400; ++i) x.push_back(i / 400.0);
+  }
+};
+
+TEST(Trim, BladeElementSensitivityMatchesTheClosedFormOfARigidBlade) {
+  NarrowRotor rotor;
+  rotor.op.mu = 0.2;
+  const auto& [g, op, a, air, x] = rotor;
   const TrimJacobian j = blade_element_trim_jacobian(g, op, air, a, x, 0.0, {1 * kDeg, 0.0, 0.0});
   const double mu = op.mu, tip = op.omega * g.radius;
   const double K = 0.5 * air.density * g.chord * a.lift_slope * tip * tip * g.radius;
@@ -70,18 +79,9 @@ TEST(Trim, BladeElementSensitivityMatchesTheClosedFormOfARigidBlade) {
 // atan(q / k) and scaled by k / sqrt(k^2 + q^2): a soft blade tilts its tip path instead. Narrow chord
 // as above (the cyclic's pitch-rate lift), no drag (it would tilt the lift of a flapping section).
 TEST(Trim, FlappingBladeSensitivityMatchesTheClosedFormOfASpringHingedBlade) {
-  RotorGeometry g;
-  g.blade_count = 3;
-  g.radius = 2.0;
-  g.chord = 0.02;
-  OperatingState op;
-  op.omega = 20.0;
-  AirfoilModel a;
-  a.correction = CompressibilityCorrection::kNone;
-  a.cd0 = a.drag_k = 0.0;
-  const Atmosphere air;
-  std::vector<double> x;
-  for (int i = 0; i <= 400; ++i) x.push_back(i / 400.0);
+  NarrowRotor rotor;
+  rotor.a.cd0 = rotor.a.drag_k = 0.0;
+  const auto& [g, op, a, air, x] = rotor;
   const double R = g.radius, gamma = 8.0, nu = 1.15;
   const FlapHinge hinge{0.0, nu, air.density * a.lift_slope * g.chord * std::pow(R, 4) / gamma};
   const TrimJacobian j = blade_element_trim_jacobian(g, op, air, a, x, 0.0, {1 * kDeg, 0.0, 0.0}, 72, hinge);
@@ -112,6 +112,13 @@ TrimSettings plant_settings(double max_change_deg) {
   s.moment_tolerance = 0.05;
   s.max_change = max_change_deg * kDeg;
   return s;
+}
+
+// The loads of plant_settings' target within its tolerances.
+void expect_at_target(const TrimLoads& l) {
+  EXPECT_NEAR(l.thrust, 500.0, 0.5);
+  EXPECT_NEAR(l.flap_1c, 0.0, 0.05);
+  EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
 }
 
 // Loads of a linear plant: (80 N, 25 N m, -40 N m) at zero controls, plus j times the controls.
@@ -148,10 +155,7 @@ TEST(Trim, ControllerReachesTheTargetOfAPlantItModelsOnlyApproximately) {
   }
   EXPECT_TRUE(trim.converged());
   EXPECT_LT(updates, 15);
-  const TrimLoads l = loads_at(trim.controls());
-  EXPECT_NEAR(l.thrust, 500.0, 0.5);
-  EXPECT_NEAR(l.flap_1c, 0.0, 0.05);
-  EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
+  expect_at_target(loads_at(trim.controls()));
   EXPECT_EQ(trim.updates(), updates);
 }
 
@@ -204,10 +208,7 @@ TEST(Trim, SecantUpdateTrimsAPlantTheModelGetsWrong) {
   while (!trim.update(loads_at(trim.controls())) && updates < 30) ++updates;
   EXPECT_TRUE(trim.converged());
   EXPECT_LE(updates, 8);
-  const TrimLoads l = loads_at(trim.controls());
-  EXPECT_NEAR(l.thrust, 500.0, 0.5);
-  EXPECT_NEAR(l.flap_1c, 0.0, 0.05);
-  EXPECT_NEAR(l.flap_1s, 0.0, 0.05);
+  expect_at_target(loads_at(trim.controls()));
 }
 
 // A step whose predicted change of every load is below secant_signal tolerances does not touch the
