@@ -55,11 +55,11 @@ class MomentTrimLaw : public coupling::TrimLaw {
   // Settled when the trimmed loads repeat from one revolution to the next within a quarter of the trim's
   // tolerances, or within a twentieth of the loads' present error when that is more (far from the trim
   // the next step needs no finer loads than its own error: an inexact Newton step; the measuring updates
-  // of sensitivity MEASURED keep the quarter of the tolerances). The elastic blade's
-  // lightly damped lag mode rings after each control change and decays by about 0.83 per revolution (1.6
-  // % damping at 1.9/rev on MR-1), so what is still to come is some five times the last change: a whole
-  // tolerance of change left the last small updates of the BE trim judging loads still 20-30 N m from
-  // settled, circling the trim point and falling out of it again.
+  // of sensitivity MEASURED keep the quarter of the tolerances). The elastic blade's lightly damped lag
+  // mode rings after each control change and decays by about 0.83 per revolution (1.6 % damping at
+  // 1.9/rev on MR-1), so what is still to come is some five times the last change: a whole tolerance of
+  // change left the last small updates of the BE trim judging loads still 20-30 N m from settled,
+  // circling the trim point and falling out of it again.
   [[nodiscard]] bool repeats(const coupling::TrimRevolution& before,
                              const coupling::TrimRevolution& now) const override {
     constexpr double kShare = 0.25;
