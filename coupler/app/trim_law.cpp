@@ -36,9 +36,9 @@ class MomentTrimLaw : public coupling::TrimLaw {
   coupling::TrimUpdate update(const coupling::TrimRevolution& r) override {
     const flow::TrimLoads l = loads(r);
     coupling::TrimUpdate u;
-    const int measured = controller_.state().measured;
+    const int measured = controller_.measured_columns();
     u.trimmed = controller_.update(l);
-    if (controller_.state().measured == 3 && measured < 3) std::cerr << sensitivity_report("measured");
+    if (controller_.measured_columns() == 3 && measured < 3) std::cerr << sensitivity_report("measured");
     const flow::TrimControls& c = controller_.controls();
     u.next = {c.theta0, c.theta1c, c.theta1s};
     char line[256];
@@ -64,7 +64,7 @@ class MomentTrimLaw : public coupling::TrimLaw {
                              const coupling::TrimRevolution& now) const override {
     constexpr double kShare = 0.25;
     // a measured sensitivity's differences need the settled loads whatever the error
-    const bool measuring = settings_.measure_sensitivity && controller_.state().measured < 3;
+    const bool measuring = settings_.measure_sensitivity && controller_.measured_columns() < 3;
     const double error_share = measuring ? 0.0 : 0.05;
     const flow::TrimLoads a = loads(before), b = loads(now);
     const flow::TrimLoads& t = settings_.target;

@@ -109,6 +109,8 @@ class TrimController {
   [[nodiscard]] const TrimControls& controls() const { return c_; }
   [[nodiscard]] bool converged() const { return converged_; }
   [[nodiscard]] int updates() const { return updates_; }
+  /// Sensitivity columns measured so far (measure_sensitivity; 3 once measured).
+  [[nodiscard]] int measured_columns() const { return measured_; }
   /// The last measured loads minus the target.
   [[nodiscard]] const TrimLoads& error() const { return error_; }
   /// The sensitivity the Newton steps use (the measured one once the first three updates are done).
