@@ -75,6 +75,55 @@ void add_elastic_problems(const config::ElasticMotion& e, std::vector<config::Pr
   harmonic(e.sin_psi(), "sin_psi");
 }
 
+flow::WakeCurve wake_curve_of(const config::WakeCurve& c) {
+  flow::WakeCurve w;
+  for (double a : c.age_deg()) w.age.push_back(a * kDeg);
+  w.value.assign(c.value().begin(), c.value().end());
+  return w;
+}
+
+/// A tabulated tip-vortex curve: as many values as ages, ages from 0 increasing, the vortex leaving the
+/// tip (first value `start`), radii within (0, 1.5] R; and not given twice (a table and a rate).
+void add_wake_curve_problems(const config::PrescribedWake& pw, bool radius,
+                             std::vector<config::Problem>& out) {
+  const config::WakeCurve& c = radius ? pw.tip_radius() : pw.tip_height();
+  const std::string at = std::string("flow.inflow.prescribed_wake.") + (radius ? "tip_radius" : "tip_height");
+  if (radius ? pw.has_contraction_lambda() : pw.has_k1())
+    out.push_back(problem(
+        at,
+        std::string("given together with ") + (radius ? "contraction_lambda" : "k1") + ", which it replaces",
+        std::string("remove one of the two (the table replaces ") +
+            (radius ? "the contraction rate)" : "the descent rates)")));
+  if (c.age_deg_size() != c.value_size()) {
+    out.push_back(
+        problem(at + ".value",
+                std::to_string(c.value_size()) + " values for " + std::to_string(c.age_deg_size()) + " ages",
+                "give one value per age_deg entry"));
+    return;
+  }
+  if (c.age_deg_size() < 2) return;  // reported by the schema's min_count
+  if (c.age_deg(0) != 0.0)
+    out.push_back(problem(at + ".age_deg[0]",
+                          "the table starts at age " + std::to_string(c.age_deg(0)) + " deg",
+                          "start the table at age 0 (the vortex leaving the blade tip)"));
+  const double start = radius ? 1.0 : 0.0;
+  if (std::abs(c.value(0) - start) > 1e-6)
+    out.push_back(problem(at + ".value[0]",
+                          "the vortex must leave the tip: value " + std::to_string(c.value(0)) + " at age 0",
+                          std::string("give ") + (radius ? "r/R 1" : "z/R 0") + " at age 0"));
+  for (int k = 1; k < c.age_deg_size(); ++k)
+    if (!(c.age_deg(k) > c.age_deg(k - 1)))
+      out.push_back(problem(at + ".age_deg[" + std::to_string(k) + "]",
+                            "ages must increase strictly: " + std::to_string(c.age_deg(k)) + " deg follows " +
+                                std::to_string(c.age_deg(k - 1)),
+                            "list the table in increasing wake age without repeats"));
+  for (int k = 0; radius && k < c.value_size(); ++k)
+    if (!(c.value(k) > 0 && c.value(k) <= 1.5))
+      out.push_back(problem(at + ".value[" + std::to_string(k) + "]",
+                            "r/R " + std::to_string(c.value(k)) + " is outside (0, 1.5]",
+                            "give the vortex radius over the rotor radius R"));
+}
+
 void add_rotor_problems(const config::Case& c, std::vector<config::Problem>& out) {
   const auto& op = c.operating();
   if (!(root_plane_m(c) > 0))
@@ -92,6 +141,9 @@ void add_rotor_problems(const config::Case& c, std::vector<config::Problem>& out
                           "PRESCRIBED_WAKE is a hover wake (axisymmetric helices); this case has "
                           "operating.advance_ratio > 0",
                           "set flow.inflow.model: DREES or PITT_PETERS, or operating.advance_ratio: 0"));
+  const config::PrescribedWake& pw = c.flow().inflow().prescribed_wake();
+  if (pw.has_tip_radius()) add_wake_curve_problems(pw, true, out);
+  if (pw.has_tip_height()) add_wake_curve_problems(pw, false, out);
   add_elastic_problems(c.flow().elastic_motion(), out);
   for (int m = 0; m < c.flow().load_stations_size(); ++m) {
     const double r = c.flow().load_stations(m);
@@ -366,6 +418,8 @@ RotorSetup rotor_setup(const config::Case& c) {
   if (pw.has_contraction_lambda()) s.wake.contraction_lambda = pw.contraction_lambda();
   if (pw.has_sheet_k_root()) s.wake.sheet_k_root = pw.sheet_k_root();
   if (pw.has_sheet_k_tip()) s.wake.sheet_k_tip = pw.sheet_k_tip();
+  s.wake.tip_radius = wake_curve_of(pw.tip_radius());
+  s.wake.tip_height = wake_curve_of(pw.tip_height());
   s.wake.tip_core_chords = pw.tip_core_chords();
   s.wake.relaxation = pw.relaxation();
   s.wake.max_updates = pw.max_updates();

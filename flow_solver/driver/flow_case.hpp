@@ -19,6 +19,7 @@
 #include "rotor/flow/grid_motion.hpp"
 #include "rotor/flow/inflow.hpp"
 #include "rotor/flow/potential_solver.hpp"
+#include "rotor/flow/prescribed_wake.hpp"
 #include "rotor/flow/section_aero.hpp"
 #include "rotor/flow/trim.hpp"
 
@@ -111,6 +112,8 @@ struct RotorSetup {
   struct Wake {
     /// replace Landgrebe's when given
     std::optional<double> k1, contraction_lambda, sheet_k_root, sheet_k_tip;
+    /// tabulated tip-vortex r/R and z/R against the age [rad]; empty: Landgrebe's (or the above)
+    flow::WakeCurve tip_radius, tip_height;
     double tip_core_chords = 0.05, relaxation = 0.6;
     int max_updates = 12;
   } wake;

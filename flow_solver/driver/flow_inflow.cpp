@@ -208,6 +208,8 @@ WakeUpdate RotorInflow::update_wake(const WholeBladeLoads& wb, double ct, const 
   if (r_.wake.contraction_lambda) u.geometry.Lambda = *r_.wake.contraction_lambda;
   if (r_.wake.sheet_k_root) u.geometry.sheet_k_root = *r_.wake.sheet_k_root;
   if (r_.wake.sheet_k_tip) u.geometry.sheet_k_tip = *r_.wake.sheet_k_tip;
+  u.geometry.radius_table = r_.wake.tip_radius;
+  u.geometry.z_table = r_.wake.tip_height;
   const flow::PrescribedWake w(u.geometry, flow::wake_filaments(x, gamma, o));
   u.tip_near_age_deg = o.cut_length * 180.0 / std::numbers::pi;
   for (int k = g.k_root; k <= g.k_tip; ++k) {

@@ -234,6 +234,7 @@ JsonObject summary_rotor(const config::Case& c, const RotorSetup& r, const Outco
       j.number("wake_ct", u.ct).number("wake_gamma_max", u.gamma_max).number("wake_k1", u.geometry.k1);
       j.number("wake_k2", u.geometry.k2).number("wake_Lambda", u.geometry.Lambda);
       j.number("wake_tip_near_age_deg", u.tip_near_age_deg);
+      j.text("wake_trajectory", u.geometry.trajectory_source());
     }
   }
   return j;

@@ -173,8 +173,9 @@ class March {
     log_wake(u);
     std::cerr << "rotor-flow: wake update " << passes_ << " at " << std::lround(u.azimuth_deg)
               << " deg: CFD C_T " << ct << ", Gamma_max " << g_max << " (Omega R^2); the wake takes C_T "
-              << u.ct << ", Gamma_max " << u.gamma_max << ", k1 " << u.geometry.k1 << ", k2 " << u.geometry.k2
-              << '\n';
+              << u.ct << ", Gamma_max " << u.gamma_max << ", tip vortex " << u.geometry.trajectory_source();
+    if (u.geometry.z_table.empty()) std::cerr << " k1 " << u.geometry.k1 << ", k2 " << u.geometry.k2;
+    std::cerr << '\n';
     o.wake.push_back(std::move(u));
     return true;
   }

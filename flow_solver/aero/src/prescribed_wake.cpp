@@ -1,6 +1,7 @@
 #include "rotor/flow/prescribed_wake.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -23,15 +24,35 @@ Eigen::Vector3d segment_velocity(const Eigen::Vector3d& a, const Eigen::Vector3d
   return k * core * c;
 }
 
-double HoverWakeGeometry::radius(double psi_w) const { return A + (1 - A) * std::exp(-Lambda * psi_w); }
+double WakeCurve::at(double psi_w, bool extend) const {
+  assert(age.size() >= 2 && age.size() == value.size());
+  const auto hi = std::upper_bound(age.begin(), age.end(), psi_w);
+  std::size_t k = static_cast<std::size_t>(hi - age.begin());
+  if (k == age.size() && !extend) return value.back();
+  k = std::clamp<std::size_t>(k, 1,
+                              age.size() - 1);  // before age[0] or past the end: the end interval's line
+  const double w = (psi_w - age[k - 1]) / (age[k] - age[k - 1]);
+  return value[k - 1] + w * (value[k] - value[k - 1]);
+}
+
+double HoverWakeGeometry::radius(double psi_w) const {
+  if (!radius_table.empty()) return radius_table.at(psi_w, false);
+  return A + (1 - A) * std::exp(-Lambda * psi_w);
+}
 
 double HoverWakeGeometry::z(double psi_w) const {
+  if (!z_table.empty()) return z_table.at(psi_w, true);
   const double passage = 2 * std::numbers::pi / blades;
   return psi_w <= passage ? k1 * psi_w : k1 * passage + k2 * (psi_w - passage);
 }
 
 double HoverWakeGeometry::sheet_z(double x_release, double psi_w) const {
   return psi_w * (sheet_k_root + (sheet_k_tip - sheet_k_root) * x_release);
+}
+
+const char* HoverWakeGeometry::trajectory_source() const {
+  if (radius_table.empty()) return z_table.empty() ? "Landgrebe" : "tabulated height";
+  return z_table.empty() ? "tabulated radius" : "tabulated";
 }
 
 HoverWakeGeometry landgrebe_wake(double ct, double sigma, int blades, double twist_deg) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -90,4 +91,47 @@ TEST(PrescribedWakeCase, SettingsOutOfRangeNameTheField) {
     EXPECT_TRUE(names(c.problems, "flow.inflow.prescribed_wake")) << bad << "\n"
                                                                   << cfg::format_problems(c.problems);
   }
+}
+
+// A tabulated tip-vortex trajectory: ages read in degrees and kept in radians, the values as given.
+TEST(PrescribedWakeCase, TabulatedTrajectoryIsReadInRadians) {
+  const auto c =
+      cfg::parse_case_text(with_wake_settings("tip_radius { age_deg: [0, 90, 180] value: [1, 0.95, 0.9] } "
+                                              "tip_height { age_deg: [0, 180] value: [0, -0.09] }"),
+                           "<test>", &kFlowOnly);
+  ASSERT_TRUE(c.ok()) << cfg::format_problems(c.problems);
+  EXPECT_TRUE(fd::driver_problems(*c.value).empty()) << cfg::format_problems(fd::driver_problems(*c.value));
+  const auto s = fd::rotor_setup(*c.value);
+  ASSERT_EQ(s.wake.tip_radius.age.size(), 3u);
+  EXPECT_NEAR(s.wake.tip_radius.age[2], std::numbers::pi, 1e-15);
+  EXPECT_DOUBLE_EQ(s.wake.tip_radius.value[1], 0.95);
+  ASSERT_EQ(s.wake.tip_height.value.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.wake.tip_height.value[1], -0.09);
+}
+
+// Every malformed table is reported with the field that holds it: ages and values of different
+// lengths, a table not starting at age 0 or at the tip, ages not increasing, a radius outside (0, 1.5],
+// a table given with the rate it replaces, and a table of one point.
+TEST(PrescribedWakeCase, MalformedTrajectoryTablesNameTheField) {
+  const std::pair<const char*, const char*> bad[] = {
+      {"tip_radius { age_deg: [0, 90, 180] value: [1, 0.9] }", "tip_radius.value"},
+      {"tip_height { age_deg: [10, 180] value: [0, -0.09] }", "tip_height.age_deg[0]"},
+      {"tip_radius { age_deg: [0, 180] value: [0.98, 0.9] }", "tip_radius.value[0]"},
+      {"tip_height { age_deg: [0, 90, 90] value: [0, -0.03, -0.04] }", "tip_height.age_deg[2]"},
+      {"tip_radius { age_deg: [0, 90] value: [1, 1.7] }", "tip_radius.value[1]"},
+      {"contraction_lambda: 0.2 tip_radius { age_deg: [0, 90] value: [1, 0.9] }", "tip_radius"},
+      {"k1: -0.02 tip_height { age_deg: [0, 90] value: [0, -0.03] }", "tip_height"},
+  };
+  for (const auto& [settings, field] : bad) {
+    const auto c = cfg::parse_case_text(with_wake_settings(settings), "<test>", &kFlowOnly);
+    ASSERT_TRUE(c.ok()) << settings << "\n" << cfg::format_problems(c.problems);
+    const auto p = fd::driver_problems(*c.value);
+    EXPECT_TRUE(names(p, std::string("flow.inflow.prescribed_wake.") + field)) << settings << "\n"
+                                                                               << cfg::format_problems(p);
+  }
+  const auto one = cfg::parse_case_text(with_wake_settings("tip_radius { age_deg: [0] value: [1] }"),
+                                        "<test>", &kFlowOnly);
+  EXPECT_FALSE(one.ok());
+  EXPECT_TRUE(names(one.problems, "flow.inflow.prescribed_wake.tip_radius"))
+      << cfg::format_problems(one.problems);
 }

@@ -199,3 +199,46 @@ TEST(PrescribedWake, IdealRotorApproachesMomentumTheory) {
   EXPECT_NEAR(-w.total({0.5 * c, 0.5 * s, 0.0}).z() / lh, 1.0, 0.02);
   EXPECT_NEAR(-w.total({0.3 * c, 0.3 * s, -5.0}).z() / (2 * lh), 1.0, 0.03);
 }
+
+// A tabulated curve is piecewise linear between its ages; beyond the last one a radius is held and a
+// height continues on its last interval's slope.
+TEST(WakeCurve, InterpolatesAndHoldsOrExtends) {
+  const WakeCurve c{{0.0, 1.0, 3.0}, {1.0, 0.9, 0.8}};
+  EXPECT_DOUBLE_EQ(c.at(0.0, false), 1.0);
+  EXPECT_DOUBLE_EQ(c.at(0.5, false), 0.95);
+  EXPECT_DOUBLE_EQ(c.at(2.0, true), 0.85);
+  EXPECT_DOUBLE_EQ(c.at(3.0, false), 0.8);
+  EXPECT_DOUBLE_EQ(c.at(5.0, false), 0.8);
+  EXPECT_DOUBLE_EQ(c.at(5.0, true), 0.7);
+  HoverWakeGeometry g = landgrebe_wake(0.00459, 0.1061, 2, 0.0);
+  EXPECT_STREQ(g.trajectory_source(), "Landgrebe");
+  g.z_table = {{0.0, 1.0}, {0.0, -0.03}};
+  EXPECT_STREQ(g.trajectory_source(), "tabulated height");
+  EXPECT_DOUBLE_EQ(g.z(2.0), -0.06);
+  EXPECT_NEAR(g.radius(kPi), 0.78 + 0.22 * std::exp(-g.Lambda * kPi), 1e-14);  // still Landgrebe's
+  g.radius_table = c;
+  EXPECT_STREQ(g.trajectory_source(), "tabulated");
+  EXPECT_DOUBLE_EQ(g.radius(4.0), 0.8);
+}
+
+// Landgrebe's own trajectory tabulated every 2.5 deg (the wake's segment length) over four turns gives the
+// wake Landgrebe's formulas give: the same filament points up to the table's end, the same linear descent
+// beyond, and only the far wake's radius held at the four-turn value (0.7868 R against 0.78 R).
+TEST(PrescribedWake, TabulatedLandgrebeTrajectoryInducesLandgrebesInflow) {
+  const auto fitted = ct_like_wake(2, 1.0);
+  const HoverWakeGeometry& fit = fitted.geometry();
+  HoverWakeGeometry g = fit;
+  const double step = 2.5 * kPi / 180.0;
+  for (int i = 0; i <= 4 * 144; ++i) {
+    const double a = i * step;
+    g.radius_table.age.push_back(a), g.radius_table.value.push_back(fit.radius(a));
+    g.z_table.age.push_back(a), g.z_table.value.push_back(fit.z(a));
+  }
+  const PrescribedWake tabulated(g, fitted.filaments());
+  for (double x : {0.3, 0.5, 0.7, 0.85, 0.9, 0.95}) {
+    const double w_fit = -fitted.partial({x, 0, 0}).z(), w_tab = -tabulated.partial({x, 0, 0}).z();
+    EXPECT_NEAR(w_tab, w_fit, 0.005 * std::abs(w_fit) + 1e-5) << "r/R " << x;
+    // the near wake ends between table points (its age is the cut length over the release radius)
+    EXPECT_NEAR(-tabulated.near({x, 0, 0}).z(), -fitted.near({x, 0, 0}).z(), 1e-9) << "r/R " << x;
+  }
+}

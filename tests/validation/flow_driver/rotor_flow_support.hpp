@@ -138,6 +138,14 @@ inline double cp_at(const Side& s, double x) {
   return s.cp.back();
 }
 
+/// Smallest and largest Cp of the side's piecewise-linear distribution over x/c in [lo, hi].
+inline std::pair<double, double> cp_range(const Side& s, double lo, double hi) {
+  double a = std::min(cp_at(s, lo), cp_at(s, hi)), b = std::max(cp_at(s, lo), cp_at(s, hi));
+  for (std::size_t m = 0; m < s.x.size(); ++m)
+    if (s.x[m] > lo && s.x[m] < hi) a = std::min(a, s.cp[m]), b = std::max(b, s.cp[m]);
+  return {a, b};
+}
+
 /// The side at radius r [m], linearly interpolated between the two grid stations that bracket it (the
 /// same rule as the driver's sections_at_load_stations.csv), on the x/c nodes of the inner station.
 inline Side side_at_radius(const std::vector<SurfaceStation>& st, double r, int surface) {

@@ -13,9 +13,10 @@
 //   z/R = k1 psi_w                   (psi_w <= 2 pi / N_b),
 //       = k1 2 pi / N_b + k2 (psi_w - 2 pi / N_b)  (after the first blade passage),
 //   k1 = -0.25 (C_T / sigma + 0.001 theta_tw),     k2 = -(1.41 + 0.0141 theta_tw) sqrt(C_T / 2),
-// theta_tw the linear twist in degrees (negative: nose down at the tip). The same constants appear in
-// cibinjoseph/prescribed_wake (landgrebe.m and its slides; the slides print the twist term of k2 as
-// 0.001 theta_tw, which does not matter for the untwisted blades of the Caradonna-Tung rotor).
+// theta_tw the linear twist in degrees (negative: nose down at the tip). A tabulated trajectory (a
+// measured one, e.g. TM-81232 Fig. 10 for the Caradonna-Tung rotor) can replace r/R, z/R or both. The same
+// constants appear in cibinjoseph/prescribed_wake (landgrebe.m and its slides; the slides print the twist
+// term of k2 as 0.001 theta_tw, which does not matter for the untwisted blades of the Caradonna-Tung rotor).
 //
 // Inboard vortex sheet: Landgrebe's wake also prescribes the trailed sheet inboard of the tip vortex,
 // a straight line in (r, z) that descends much faster than the tip vortex does before its first blade
@@ -42,10 +43,23 @@ namespace rotor::flow {
 Eigen::Vector3d segment_velocity(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& p,
                                  double gamma, double core_radius);
 
+/// A curve of the tip vortex tabulated against its wake age, piecewise linear (e.g. a measured
+/// trajectory, or another code's free wake). Ages [rad] from 0, strictly increasing.
+struct WakeCurve {
+  std::vector<double> age, value;
+  bool empty() const { return age.empty(); }
+  /// Value at age psi_w; beyond the last age the last value (hold) or the last interval's slope
+  /// continued (extend).
+  double at(double psi_w, bool extend) const;
+};
+
 /// Tip-vortex trajectory of a hovering rotor: r/R = A + (1 - A) exp(-Lambda psi_w), z/R piecewise
-/// linear in the wake age with slope k1 before the first blade passage (age 2 pi / N_b) and k2 after.
+/// linear in the wake age with slope k1 before the first blade passage (age 2 pi / N_b) and k2 after;
+/// or, where given, the tabulated radius_table (held beyond its last age: the contracted far wake) and
+/// z_table (its last slope continued: the far wake's steady descent).
 struct HoverWakeGeometry {
   double A = 0.78, Lambda = 0.0, k1 = 0.0, k2 = 0.0;
+  WakeCurve radius_table, z_table;
   /// Inboard vortex sheet: descent rates (z/R per radian of age) of its root end (r/R = 0) and of its tip
   /// end (r/R = 1), linear in between and constant from age 0 on.
   double sheet_k_root = 0.0, sheet_k_tip = 0.0;
@@ -54,6 +68,9 @@ struct HoverWakeGeometry {
   double z(double psi_w) const;       ///< z/R of the tip vortex (negative: below the rotor plane)
   /// z/R of the inboard sheet at age psi_w where it was released at x_release = r/R.
   double sheet_z(double x_release, double psi_w) const;
+  /// Where the tip trajectory comes from: "Landgrebe", "tabulated" (r and z) or the one table given
+  /// ("tabulated radius", "tabulated height") with the fit for the other.
+  const char* trajectory_source() const;
 };
 
 /// Landgrebe's generalized wake (see the file comment) at thrust ct, solidity sigma, linear twist
