@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "../caradonna_tung_table.hpp"
+#include "rotor/config/case_file.hpp"
 #include "rotor/flow/prescribed_wake.hpp"
 
 using namespace rotor::flow;
@@ -188,6 +189,53 @@ TEST_P(CaradonnaTungWakeInflow, FasterFirstPassageDescentIsPrinted) {
   for (const auto& s : r) {
     EXPECT_TRUE(std::isfinite(s.w)) << "r/R " << s.x;
     EXPECT_TRUE(std::isfinite(s.slope)) << "r/R " << s.x;
+  }
+}
+
+namespace {
+/// The tabulated tip-vortex trajectory of cases/caradonna_tung_8deg_1250rpm_measured_wake.pbtxt (TM-81232
+/// Fig. 10) in place of Landgrebe's r and z.
+HoverWakeGeometry with_measured_trajectory(HoverWakeGeometry g) {
+  const rotor::config::Usage flow_only{false, true, false, false};
+  const auto c = rotor::config::load_case_file(
+      (fs::path(ROTOR_SOURCE_DIR) / "cases" / "caradonna_tung_8deg_1250rpm_measured_wake.pbtxt").string(),
+      &flow_only);
+  EXPECT_TRUE(c.ok()) << rotor::config::format_problems(c.problems);
+  if (!c.ok()) return g;
+  const auto& pw = c.value->flow().inflow().prescribed_wake();
+  const auto curve = [](const rotor::config::WakeCurve& t) {
+    WakeCurve w;
+    for (double a : t.age_deg()) w.age.push_back(a * kDeg);
+    w.value.assign(t.value().begin(), t.value().end());
+    return w;
+  };
+  g.radius_table = curve(pw.tip_radius());
+  g.z_table = curve(pw.tip_height());
+  return g;
+}
+}  // namespace
+
+// The measured trajectory (the CFD cases' geometry) with the measured loading: at 0.68R and 0.80R, inboard
+// of the measured passage (0.904R), the implied lift slope is an attached section's (the bounds of the
+// Landgrebe test), so the measured wake and the measured loading agree there without the CFD. Measured:
+// T17 6.22 / 5.65 /rad, T25 7.54 / 5.74 /rad. Printed, not asserted: at 0.50R the wake's inflow is 1.41x
+// (T17) and 1.55x (T25) the annulus momentum value and implies 8.1 and 12.1 /rad, more than any attached
+// section gives; the inboard inflow there is the inboard sheet's (Landgrebe's constants, unverified), and
+// the CFD with this wake lifts 0.81-0.82 of the printed C_L at 0.50R.
+TEST_P(CaradonnaTungWakeInflow, MeasuredTrajectoryImpliesAnAttachedLiftSlope) {
+  const CtTable& c = GetParam();
+  const PrintedCl m = read_printed_cl(kTables / c.file);
+  ASSERT_EQ(m.cl.size(), 5u);
+  const HoverWakeGeometry geo = with_measured_trajectory(landgrebe_wake(c.ct_measured, kSigma, 2, 0.0));
+  ASSERT_STREQ(geo.trajectory_source(), "tabulated");
+  const auto r = implied_slopes(m, geo);
+  print((std::string(c.name) + " measured trajectory").c_str(), geo, r);
+  for (const auto& s : r) {
+    ASSERT_TRUE(std::isfinite(s.w) && std::isfinite(s.slope)) << "r/R " << s.x;
+    if (s.x < 0.6 || s.x > 0.85) continue;
+    const double mach = c.tip_mach * s.x;
+    EXPECT_GT(s.slope, 0.85 * 2 * kPi) << "r/R " << s.x;
+    EXPECT_LT(s.slope, 1.15 * 2 * kPi / std::sqrt(1 - mach * mach)) << "r/R " << s.x;
   }
 }
 
