@@ -157,8 +157,16 @@ std::string find_script(const std::string& name) {
 
 void run_plot(const std::string& program, const std::string& script, const std::string& args) {
   const std::string path = find_script(script);
-  if (path.empty() || std::system(("/usr/bin/python3 '" + path + "' " + args + " 2>&1").c_str()) != 0)
-    std::cerr << program << ": plotting with " << script << " failed (is python3-matplotlib installed?)\n";
+  if (path.empty()) {
+    std::cerr << program << ": " << script << " not found, no plots\n";
+    return;
+  }
+  if (std::system(("/usr/bin/python3 '" + path + "' " + args + " 2>&1").c_str()) == 0) return;
+  const bool matplotlib = std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+  std::cerr << program << ": plotting with " << script << " failed"
+            << (matplotlib ? " (its message is above; the results' files are complete)"
+                           : ": python3-matplotlib is not installed (apt install python3-matplotlib)")
+            << '\n';
 }
 
 void write_file(const std::string& path, const std::string& text) {

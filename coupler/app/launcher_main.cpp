@@ -153,6 +153,38 @@ Plan plan_for(const config::Case& c) {
   return p;
 }
 
+/// Each participant program's own `--validate` of the case (its solver's checks beyond the schema,
+/// reported on stderr); true when every one accepts it. Programs that are not built are left to launch.
+bool participants_accept(const Plan& plan, const std::string& case_path) {
+  const fs::path bin = program_dir();
+  bool ok = true;
+  for (const std::string& prog : {plan.flow_program, plan.structure_program}) {
+    if (prog.empty() || !fs::exists(bin / prog)) continue;
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("fork failed: " + std::string(std::strerror(errno)));
+    if (pid == 0) {
+      const int null_fd = open("/dev/null", O_WRONLY);
+      if (null_fd >= 0) dup2(null_fd, 1);  // its "valid" line; its problems go to stderr
+      const std::string exe = (bin / prog).string();
+      execl(exe.c_str(), exe.c_str(), "--validate", case_path.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    ok = ok && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  }
+  return ok;
+}
+
+/// rotor-run --validate: the schema for every section, then each participant program's own checks.
+int validate(const std::string& path) {
+  const auto c = config::load_or_report("rotor-run", path, nullptr);
+  if (!c || !participants_accept(plan_for(*c), path)) return 2;
+  std::cout << path << ": valid\n";
+  return 0;
+}
+
 /// Renders the coordinator's "progress ..." lines: a live line on a terminal, a line per revolution otherwise.
 class ProgressView {
  public:
@@ -219,7 +251,7 @@ std::int64_t prepare_restart(const fs::path& dir) {
 
 int launch(const app::Args& args, int argc, char** argv) {
   auto c = config::load_or_report("rotor-run", args.positional[0], nullptr);
-  if (!c) return 2;
+  if (!c || !participants_accept(plan_for(*c), args.positional[0])) return 2;
   const std::string run_id = args.get("--run-id", app::new_run_id());
   const bool restart = args.has("--restart");
   if (restart && !args.has("--out")) {
@@ -328,7 +360,7 @@ int main(int argc, char** argv) {
                                       {"--help", "--version", "--no-plot", "--restart"});
     if (args.has("--help")) return std::cout << kUsage, 0;
     if (args.has("--version")) return std::cout << app::version_string() << '\n', 0;
-    if (args.has("--validate")) return config::validate_command("rotor-run", args.get("--validate"), nullptr);
+    if (args.has("--validate")) return validate(args.get("--validate"));
     if (args.positional.size() != 1) return std::cerr << kUsage, 2;
     return launch(args, argc, argv);
   } catch (const std::exception& e) {

@@ -66,7 +66,8 @@ int serve(const Args& args, const ParticipantProgram& prog) {
     p.fail("the case received from the coordinator does not parse (schema mismatch?)");
     return 2;
   }
-  const auto problems = config::validate_case(c, prog.usage);
+  auto problems = config::validate_case(c, prog.usage);
+  if (problems.empty() && prog.case_checks) problems = prog.case_checks(c);
   if (!problems.empty()) {
     p.fail("case not usable here:\n" + config::format_problems(problems));
     std::cerr << prog.program << ": " << config::format_problems(problems);
@@ -120,7 +121,8 @@ int participant_main(int argc, char** argv, const ParticipantProgram& prog) {
                                  {"--help", "--version"});
     if (args.has("--help")) return std::cout << usage_text(prog), 0;
     if (args.has("--version")) return std::cout << version_string() << '\n', 0;
-    if (args.has("--validate")) return config::validate_command(prog.program, args.get("--validate"), &prog.usage);
+    if (args.has("--validate"))
+      return config::validate_command(prog.program, args.get("--validate"), &prog.usage, prog.case_checks);
     return serve(args, prog);
   } catch (const std::exception& e) {
     std::cerr << prog.program << ": " << e.what() << '\n';

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app_common.hpp"
+#include "rotor/config/cli.hpp"
 #include "rotor/coupling/nodes.hpp"
 
 namespace rotor::app {
@@ -23,6 +24,9 @@ struct ParticipantProgram {
   std::string default_name;
   std::string role;     ///< "flow" or "structure"
   config::Usage usage;  ///< sections of the case this participant needs
+  /// The participant's own checks of a case beyond the schema (what its solver can run): applied by
+  /// --validate and to the received case before serving.
+  config::CaseChecks case_checks;
   /// Runs the command loop after join.
   std::function<void(coupling::Participant&, const config::Case&, const ServeContext&)> serve;
 };

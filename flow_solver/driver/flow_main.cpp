@@ -240,6 +240,16 @@ JsonObject summary_rotor(const config::Case& c, const RotorSetup& r, const Outco
   return j;
 }
 
+/// A run that ends with non-finite loads has failed, whatever its stop test said (e.g. a residual of
+/// NaN compares as converged nowhere, but an overflowed force can sit on a settled field).
+bool loads_finite(const Outcome& o, Mode mode) {
+  if (mode == Mode::kAirfoil2D) {
+    const auto L = flow::section_loads(*o.solver, o.lo).front();
+    return std::isfinite(L.cl) && std::isfinite(L.cd) && std::isfinite(L.cm);
+  }
+  return std::isfinite(o.blade.thrust) && std::isfinite(o.blade.torque);
+}
+
 void plot(const fs::path& out) {
   if (app::find_script("plot_flow.py").empty()) {
     std::cerr << kProgram << ": warning: scripts/plot_flow.py not found, no plots\n";
@@ -271,10 +281,14 @@ int run(const app::Args& args, int argc, char** argv) {
   if (mode == Mode::kAirfoil2D) {
     const AirfoilSetup a = airfoil_setup(*c);
     o = run_airfoil(a, out);
+    if (!o.failed() && !loads_finite(o, mode))
+      o.status = flow::SolveStatus::NonFinite, o.stop_reason = "non-finite loads";
     summary = summary_airfoil(*c, a, o, std::chrono::duration<double>(Clock::now() - t0).count());
   } else {
     r = rotor_setup(*c);
     o = run_rotor(*r, out, app::install_interrupt_handler());
+    if (!o.failed() && !loads_finite(o, mode))
+      o.status = flow::SolveStatus::NonFinite, o.stop_reason = "non-finite loads";
     summary = summary_rotor(*c, *r, o, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   write_fields(o, out, {c->flow().load_stations().begin(), c->flow().load_stations().end()});

@@ -134,9 +134,6 @@ class FlowNode {
 };
 
 void serve(coupling::Participant& p, const config::Case& c, const app::ServeContext& x) {
-  const auto problems = fd::driver_problems(c);
-  if (!problems.empty())
-    throw std::runtime_error("case not usable here:\n" + config::format_problems(problems));
   FlowNode node(c, x.out_dir);
   if (x.restart_step > 0)
     std::cerr << "rotor-flow-node: a restart from step " << x.restart_step
@@ -167,5 +164,6 @@ int main(int argc, char** argv) {
   prog.role = "flow";
   prog.usage = {false, true, false, true};
   prog.serve = serve;
+  prog.case_checks = fd::driver_problems;  // what the full-potential solver can run
   return app::participant_main(argc, argv, prog);
 }

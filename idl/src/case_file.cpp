@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -147,6 +148,45 @@ std::string leading_name(const std::string& line) {
   std::smatch m;
   const std::string code = code_of(line);
   return std::regex_match(code, m, lead) ? std::string(m[1]) : std::string{};
+}
+
+/// The field whose value the error at column `col` (0-based) of a line is about: the last `name:` before
+/// it (a one-line block `grid { chordwise: 1.5 ... }` holds several), else the name that starts the line.
+std::string field_before(const std::string& line, int col) {
+  const std::string code = code_of(line).substr(0, static_cast<std::size_t>(std::max(col, 0)));
+  static const std::regex named(R"(([A-Za-z_][A-Za-z0-9_]*)\s*:)");
+  std::string last;
+  for (auto it = std::sregex_iterator(code.begin(), code.end(), named); it != std::sregex_iterator(); ++it)
+    last = (*it)[1];
+  return last.empty() ? leading_name(line) : last;
+}
+
+/// Blanks (with spaces, so columns stay) the `name: value` pair whose value the error at column `col` is
+/// about, on a line that holds more than one field (a one-line block); returns the name, or empty when
+/// no such pair is found.
+std::string blank_field_at(std::string& line, int col) {
+  const std::string code = code_of(line);
+  static const std::regex named(R"(([A-Za-z_][A-Za-z0-9_]*)\s*:)");
+  std::smatch last;
+  bool found = false;
+  const std::string head = code.substr(0, std::min(code.size(), static_cast<std::size_t>(std::max(col, 0))));
+  for (auto it = std::sregex_iterator(head.begin(), head.end(), named); it != std::sregex_iterator(); ++it)
+    last = *it, found = true;
+  if (!found) return {};
+  const std::size_t from = static_cast<std::size_t>(last.position(0));
+  std::size_t to = from + static_cast<std::size_t>(last.length(0));
+  while (to < code.size() && (code[to] == ' ' || code[to] == '\t')) ++to;
+  if (to < code.size() && (code[to] == '"' || code[to] == '\'')) {
+    const auto close = code.find(code[to], to + 1);
+    to = close == std::string::npos ? code.size() : close + 1;
+  } else if (to < code.size() && code[to] == '[') {
+    const auto close = code.find(']', to);
+    to = close == std::string::npos ? code.size() : close + 1;
+  } else {
+    while (to < code.size() && std::string(" \t{}[],;").find(code[to]) == std::string::npos) ++to;
+  }
+  for (std::size_t i = from; i < to && i < line.size(); ++i) line[i] = ' ';
+  return last[1];
 }
 
 struct OpenBlock {
@@ -386,7 +426,7 @@ Problem hard_error_problem(const std::string& origin, const std::vector<std::str
   p.message = d.message;
   p.hint = "fields are written `name: value` or `name { ... }`; check the syntax here";
   const std::string line_text = d.line >= 0 && d.line < static_cast<int>(lines.size()) ? lines[d.line] : "";
-  const std::string name = leading_name(line_text);
+  const std::string name = field_before(line_text, d.column);
   const Enclosing e = enclosing_at(tree, lines, d.line, d.column, parse_complete);
   const pb::FieldDescriptor* f = name.empty() ? nullptr : e.type->FindFieldByName(name);
   if (f != nullptr) p.field_path = dotted(e.path, name);
@@ -432,7 +472,8 @@ Problem hard_error_problem(const std::string& origin, const std::vector<std::str
   } else if (std::regex_match(d.message, m, expected)) {
     const std::string want = m[1];
     if (f != nullptr && (want == "double" || want == "integer")) {
-      p.message = "expected a number, got " + std::string(m[3]);
+      p.message = std::string(want == "integer" ? "expected an integer" : "expected a number") + ", got " +
+                  std::string(m[3]);
       std::string unit;
       if (const auto& o = f->options(); o.HasExtension(rotor::config::unit))
         unit = " (unit " + o.GetExtension(rotor::config::unit) + ")";
@@ -510,10 +551,16 @@ ParseOutcome parse_and_validate(std::string_view text_view, const std::string& o
       at_end_error = true;
       break;
     }
-    const std::string name = simple_field_line(work_lines[l]);
-    if (name.empty() || recoveries >= kMaxRecoveries) break;
+    if (recoveries >= kMaxRecoveries) break;
+    std::string name = simple_field_line(work_lines[l]);
+    if (!name.empty()) {
+      work_lines[l].clear();
+    } else {
+      const std::string before = work_lines[l];
+      name = blank_field_at(work_lines[l], errors.back().column);  // a one-line block: that pair only
+      if (name.empty() || work_lines[l] == before) break;
+    }
     dropped.insert(name);
-    work_lines[l].clear();
     std::string work;
     for (std::size_t i = 0; i < work_lines.size(); ++i)
       work += work_lines[i] + (i + 1 < work_lines.size() ? "\n" : "");
@@ -578,6 +625,18 @@ LoadResult load_case_file(const std::string& path, const Usage* usage) {
         {path, "", 0, 0, "is a directory, not a case file", "give the path of a .pbtxt case file"});
     return result;
   }
+  // A FIFO would block the reader and a device never end; a case file is text of some kilobytes.
+  constexpr std::uintmax_t kMaxBytes = 64u << 20;
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+    result.problems.push_back({path, "", 0, 0, "is not a regular file (a pipe, socket or device)",
+                               "give the path of a .pbtxt case file"});
+    return result;
+  }
+  if (const auto bytes = fs::file_size(path, ec); !ec && bytes > kMaxBytes) {
+    result.problems.push_back({path, "", 0, 0, "is " + std::to_string(bytes >> 20) + " MB, not a case file",
+                               "case files are protobuf text of some kilobytes; check the path"});
+    return result;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     result.problems.push_back({path, "", 0, 0, "cannot open the case file",
@@ -587,8 +646,10 @@ LoadResult load_case_file(const std::string& path, const Usage* usage) {
   }
   std::ostringstream buf;
   buf << in.rdbuf();
+  std::string text = buf.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // a UTF-8 byte order mark (Windows editors)
   const fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
-  auto outcome = parse_and_validate(buf.str(), path, usage, dir);
+  auto outcome = parse_and_validate(text, path, usage, dir);
   if (outcome.value) resolve_paths(*outcome.value, dir.string());
   return {std::move(outcome.value), std::move(outcome.problems)};
 }

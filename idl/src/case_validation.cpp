@@ -302,6 +302,12 @@ void check_naca4(const std::string& dotted, const std::string& designation, Coll
   } else if (designation.substr(2) == "00") {
     out.add(make_path(dotted), "NACA \"" + designation + "\" has zero thickness",
             "give a thickness in the last two digits, e.g. \"0012\"");
+  } else if (std::stoi(designation.substr(2)) > 40) {
+    out.add(make_path(dotted), "NACA \"" + designation + "\" is " + designation.substr(2) + " % thick",
+            "give a thickness of at most 40 % of the chord (rotor sections are 6-24 %)");
+  } else if (designation[0] != '0' && designation[1] == '0') {
+    out.add(make_path(dotted), "NACA \"" + designation + "\" has camber but no position of maximum camber",
+            "give the position in tenths of the chord as the second digit, e.g. \"2412\"");
   }
 }
 
@@ -314,7 +320,8 @@ void check_mode(const Case& c, const Usage& usage, Collector& out) {
     for (const char* f : {"rotor", "operating"}) {
       if (!present(f)) {
         out.add(make_path(f), "required field is missing",
-                std::string("add a ") + f + " { ... } block at the top level (or, for a 2-D airfoil run, a " +
+                std::string(f == std::string("operating") ? "add an " : "add a ") + f +
+                    " { ... } block at the top level (or, for a 2-D airfoil run, a " +
                     "flow { airfoil_2d { ... } } block instead of rotor and operating)",
                 {f});
       }
@@ -435,22 +442,116 @@ void check_geometry(const Case& c, Collector& out, bool& geometry_ok, double& ro
 }
 
 void check_damping_mode(const std::string& dotted, const std::string& mode, Collector& out) {
-  static const std::regex pattern("(flap|lag|torsion|axial)[1-9][0-9]*");
+  static const std::regex pattern("(flap|lag|torsion|axial)[1-9]");
   if (!std::regex_match(mode, pattern)) {
     out.add(make_path(dotted), "\"" + mode + "\" is not a mode name",
-            "write the mode kind and index, e.g. \"flap1\", \"lag1\", \"torsion1\"");
+            "write the mode kind and an index 1-9 (the fit looks among the first 12 modes), e.g. \"flap1\", "
+            "\"lag1\", \"torsion1\"");
   }
 }
 
 // Files are checked only where the participant that reads them runs: a case is validated again on each
 // node (possibly another machine without a shared file system), which must not fail for a file it never
 // opens.
+/// name: it names the output folder (runs/NAME...), so a path or an empty name would write elsewhere.
+void check_name(const Case& c, Collector& out) {
+  static const std::regex pattern("[A-Za-z0-9][A-Za-z0-9_.+-]{0,127}");
+  if (c.has_name() && !std::regex_match(c.name(), pattern))
+    out.add(make_path("name"), "\"" + c.name() + "\" is not a usable run name",
+            "use 1-128 letters, digits, '_', '-', '.' or '+', starting with a letter or digit (no '/' or "
+            "spaces): it names the output folder");
+}
+
+/// What the rotor's dimensions and speed allow: a blade longer than its chord, a tip Mach number the
+/// flow can take (the rpm route as well as tip_mach), and one that gives a time step.
+void check_rotor_scale(const Case& c, bool geometry_ok, double root, double R, Collector& out) {
+  if (!c.has_rotor() || !geometry_ok) return;
+  const double chord = c.rotor().chord();
+  if (c.rotor().has_chord() && finite(chord) && chord > 0 && !(chord <= R - root && chord >= 1e-3 * R))
+    out.add(make_path("rotor.chord"),
+            "chord " + fmt_number(chord) + " m against a blade of " + fmt_number(R - root) +
+                " m (radius - root_radius)",
+            "give a chord between 0.001 R and the blade's length (rotor blades have aspect ratios 5-20)");
+  const OperatingCondition& op = c.operating();
+  if (op.speed_case() != OperatingCondition::kRpm || !finite(op.rpm())) return;
+  const double a = c.atmosphere().speed_of_sound();
+  const double tip_mach = op.rpm() * 2 * 3.14159265358979323846 / 60 * R / a;
+  if (finite(tip_mach) && !(tip_mach >= 1e-3 && tip_mach <= 1.5))
+    out.add(make_path("operating.rpm"),
+            fmt_number(op.rpm()) + " rpm gives a tip Mach number of " +
+                fmt_number(std::round(tip_mach * 1e3) / 1e3) + " (rotor.radius " + fmt_number(R) +
+                " m, speed of sound " + fmt_number(a) + " m/s)",
+            "give a rotor speed whose tip Mach number lies in [0.001, 1.5], or operating.tip_mach");
+}
+
+/// Newmark's average-acceleration family is unconditionally stable for delta >= 1/2 and
+/// alpha >= (delta + 1/2)^2 / 4; a section needs some rotary inertia for torsion.
+void check_structure_numbers(const Case& c, Collector& out) {
+  const Structure& s = c.structure();
+  const double alpha = s.newmark_alpha(), delta = s.newmark_delta();
+  if (finite(alpha) && finite(delta) && alpha < 0.25 * (delta + 0.5) * (delta + 0.5))
+    out.add(make_path(s.has_newmark_alpha() ? "structure.newmark_alpha" : "structure.newmark_delta"),
+            "Newmark alpha " + fmt_number(alpha) + " with delta " + fmt_number(delta) +
+                " is not unconditionally stable (needs alpha >= (delta + 1/2)^2 / 4 = " +
+                fmt_number(0.25 * (delta + 0.5) * (delta + 0.5)) + ")",
+            "use alpha 0.25 and delta 0.5 (average acceleration), or raise alpha");
+  for (int k = 0; k < c.rotor().sections_size(); ++k) {
+    const SectionRow& r = c.rotor().sections(k);
+    if (r.has_k_m1() && r.has_k_m2() && r.k_m1() == 0 && r.k_m2() == 0)
+      out.add(make_path("rotor.sections[" + std::to_string(k) + "].k_m1"),
+              "k_m1 and k_m2 are both 0: the section has no torsional inertia",
+              "give the mass radii of gyration (k_m1 about the chord line, k_m2 about its normal)");
+  }
+}
+
+/// A load table or a test structure needs two stations at least (an empty list takes the defaults).
+template <typename Repeated>
+void check_station_count(const Repeated& st, const std::string& dotted, Collector& out) {
+  if (st.size() == 1)
+    out.add(make_path(dotted), "one station cannot describe a distribution along the blade",
+            "give two stations or more, or none for the default spacing");
+}
+
+/// The prescribed elastic motion is a deformation of the blade, not a displacement of the rotor.
+void check_elastic_motion(const Case& c, bool geometry_ok, double R, Collector& out) {
+  if (!c.has_flow() || !geometry_ok) return;
+  const ElasticMotion& e = c.flow().elastic_motion();
+  const auto part = [&](const auto& list, const std::string& name) {
+    for (int k = 0; k < list.size(); ++k)
+      for (const auto& [field, v] : {std::pair{"u", list.Get(k).u()}, std::pair{"v", list.Get(k).v()},
+                                     std::pair{"w", list.Get(k).w()}})
+        if (finite(v) && std::abs(v) > 0.5 * R)
+          out.add(make_path("flow.elastic_motion." + name + "[" + std::to_string(k) + "]." + field),
+                  "a deflection of " + fmt_number(v) + " m on a blade of radius " + fmt_number(R) + " m",
+                  "give deflections in metres, well below half the rotor radius");
+  };
+  part(e.steady(), "steady");
+  part(e.cos_psi(), "cos_psi");
+  part(e.sin_psi(), "sin_psi");
+}
+
+/// The flow grid's size: the solver holds about 2 kB per grid point.
+void check_grid_size(const Case& c, Collector& out) {
+  if (!c.has_flow()) return;
+  const Grid& g = c.flow().grid();
+  const double points = static_cast<double>(g.chordwise()) * g.normal() * g.spanwise();
+  if (points > 4e6)
+    out.add(make_path("flow.grid"),
+            fmt_number(points) + " grid points need about " + fmt_number(std::round(points * 2e-6)) +
+                " GB of memory",
+            "use at most 4 million points (the reference grid 96 x 16 x 32 has 49 thousand)");
+}
+
 void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_dir, Collector& out) {
   bool geometry_ok = false;
   double root = 0, R = 0;
   check_mode(c, usage, out);
   check_trim(c, usage, out);
   check_geometry(c, out, geometry_ok, root, R);
+  check_name(c, out);
+  check_rotor_scale(c, geometry_ok, root, R, out);
+  check_elastic_motion(c, geometry_ok, R, out);
+  check_grid_size(c, out);
 
   // Rotor speed. Its range (> 0) is declared on the fields; here only that one of them is given.
   if (c.has_operating() && c.operating().speed_case() == OperatingCondition::SPEED_NOT_SET) {
@@ -490,6 +591,11 @@ void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_
     const double step = cp.azimuth_step_deg();
     if (finite(step) && step > 0 && step <= 90) {
       const double per_rev = 360.0 / step;
+      if (finite(cp.revolutions()) && cp.revolutions() > 0 && std::lround(cp.revolutions() * per_rev) < 1)
+        out.add(
+            make_path("coupling.revolutions"),
+            fmt_number(cp.revolutions()) + " revolutions of " + fmt_number(step) + " deg steps is no step",
+            "give at least one coupling step's worth of revolutions");
       if (std::abs(per_rev - std::round(per_rev)) > 1e-9 * per_rev) {
         out.add(make_path("coupling.azimuth_step_deg"),
                 "360 deg is not a whole number of " + fmt_number(step) + " deg steps",
@@ -512,6 +618,7 @@ void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_
 
   if (c.has_structure()) {
     const Structure& s = c.structure();
+    check_structure_numbers(c, out);
     if (usage.structure && s.has_measured_frequencies())
       check_file("structure.measured_frequencies", s.measured_frequencies(), base_dir, out);
     if (s.has_damping()) {
@@ -524,6 +631,7 @@ void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_
     }
     if (s.has_linear_test()) {
       check_stations(s.linear_test().stations(), "structure.linear_test.stations", root, R, geometry_ok, out);
+      check_station_count(s.linear_test().stations(), "structure.linear_test.stations", out);
     }
   }
   if (c.has_flow()) {
@@ -543,6 +651,7 @@ void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_
     const MockFlow& m = c.mock_flow();
     if (usage.mock_flow && m.has_csv()) check_file("mock_flow.csv", m.csv(), base_dir, out);
     check_stations(m.stations(), "mock_flow.stations", root, R, geometry_ok, out);
+    check_station_count(m.stations(), "mock_flow.stations", out);
   }
   if (c.has_output()) {
     check_stations(c.output().history_stations(), "output.history_stations", root, R, geometry_ok, out);

@@ -21,8 +21,20 @@ void print_problems(const std::string& program, const std::string& path, const L
 
 }  // namespace
 
-std::optional<Case> load_or_report(const std::string& program, const std::string& path, const Usage* usage) {
+/// The schema's problems and, once the text parsed, the program's own.
+static LoadResult load_and_check(const std::string& path, const Usage* usage, const CaseChecks& checks) {
   LoadResult loaded = load_case_file(path, usage);
+  if (loaded.value && checks)
+    for (Problem p : checks(*loaded.value)) {
+      if (p.file.empty() || p.file == "<case>") p.file = path;
+      loaded.problems.push_back(std::move(p));
+    }
+  return loaded;
+}
+
+std::optional<Case> load_or_report(const std::string& program, const std::string& path, const Usage* usage,
+                                   const CaseChecks& checks) {
+  LoadResult loaded = load_and_check(path, usage, checks);
   if (!loaded.ok()) {
     print_problems(program, path, loaded);
     return std::nullopt;
@@ -30,8 +42,9 @@ std::optional<Case> load_or_report(const std::string& program, const std::string
   return std::move(loaded.value);
 }
 
-int validate_command(const std::string& program, const std::string& path, const Usage* usage) {
-  const LoadResult loaded = load_case_file(path, usage);
+int validate_command(const std::string& program, const std::string& path, const Usage* usage,
+                     const CaseChecks& checks) {
+  const LoadResult loaded = load_and_check(path, usage, checks);
   if (loaded.ok()) {
     std::cout << path << ": valid\n";
     return 0;

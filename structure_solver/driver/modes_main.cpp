@@ -35,6 +35,21 @@ struct Measured {
   double hz;
 };
 
+/// A cell of the measured-frequency file as a number; a bad cell names the file, line and column.
+double number_at(const std::string& cell, const std::string& path, int line_no, const std::string& column) {
+  std::size_t used = 0;
+  double v = NAN;
+  try {
+    v = std::stod(cell, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || cell.find_first_not_of(" \t\r", used) != std::string::npos || !std::isfinite(v))
+    throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": '" + cell + "' in column " +
+                                column + " is not a number (structure.measured_frequencies)");
+  return v;
+}
+
 /// Reads EXP rows of the shared table (source,rpm,flap1,...) or rows of rpm,kind,index,frequency_hz.
 std::vector<Measured> read_measured(const std::string& path) {
   std::ifstream in(path);
@@ -42,14 +57,17 @@ std::vector<Measured> read_measured(const std::string& path) {
   std::vector<Measured> out;
   std::vector<std::string> columns;
   std::string line;
-  while (std::getline(in, line)) {
+  for (int line_no = 1; std::getline(in, line); ++line_no) {
     if (line.empty()) continue;
     if (line[0] == '#') {
       if (auto at = line.find("columns:"); at != std::string::npos) {
         std::stringstream ss(line.substr(at + 8));
         std::string c;
         columns.clear();
-        while (std::getline(ss, c, ',')) columns.push_back(c.substr(c.find_first_not_of(' ')));
+        while (std::getline(ss, c, ',')) {
+          const auto first = c.find_first_not_of(' ');
+          columns.push_back(first == std::string::npos ? std::string() : c.substr(first));
+        }
       }
       continue;
     }
@@ -58,11 +76,16 @@ std::vector<Measured> read_measured(const std::string& path) {
     std::string c;
     while (std::getline(ss, c, ',')) cells.push_back(c);
     if (!columns.empty() && columns[0] == "source") {
-      if (cells[0] != "EXP") continue;
+      if (cells.empty() || cells[0] != "EXP") continue;
+      if (cells.size() < 2)
+        throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": an EXP row needs its rpm");
+      const double rpm = number_at(cells[1], path, line_no, "rpm");
       for (std::size_t i = 2; i < cells.size() && i < columns.size(); ++i)
-        out.push_back({std::stod(cells[1]), columns[i], std::stod(cells[i])});
+        if (!columns[i].empty())
+          out.push_back({rpm, columns[i], number_at(cells[i], path, line_no, columns[i])});
     } else if (cells.size() == 4 && cells[0] != "rpm") {
-      out.push_back({std::stod(cells[0]), cells[1] + cells[2], std::stod(cells[3])});
+      out.push_back({number_at(cells[0], path, line_no, "rpm"), cells[1] + cells[2],
+                     number_at(cells[3], path, line_no, "frequency_hz")});
     }
   }
   return out;

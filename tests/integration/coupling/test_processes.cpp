@@ -233,6 +233,30 @@ TEST(Processes, BadCaseFilesGiveAClearErrorAndExitCodeTwo) {
   EXPECT_GE(files, 10);
 }
 
+// A case the schema accepts but a participant's solver cannot run (the full-potential flow is built for
+// gamma 1.4) is refused by rotor-run --validate and by rotor-run itself before anything starts, with the
+// participant's own message naming the field.
+TEST(Processes, ParticipantChecksRunBeforeTheLaunch) {
+  const auto dir = temp_dir("participant-checks");
+  auto c = load(kCases + "mr1_hover.pbtxt");
+  c.mutable_atmosphere()->set_gamma(1.3);
+  const auto case_file = write_case(dir, c);
+  for (const char* prog : {"rotor-run", "rotor-flow-node"}) {
+    auto p = start({bin(prog), "--validate", case_file.string()}, (dir / "validate.log").string());
+    ASSERT_TRUE(p.wait(std::chrono::seconds(20)));
+    EXPECT_EQ(p.exit_code(), 2) << prog << "\n" << p.stderr_text();
+    EXPECT_NE(p.stderr_text().find("rotor-flow-node: " + case_file.string() + ": atmosphere.gamma"),
+              std::string::npos)
+        << prog << "\n"
+        << p.stderr_text();
+  }
+  auto run = start({bin("rotor-run"), case_file.string(), "--out", (dir / "never").string()},
+                   (dir / "run.log").string());
+  ASSERT_TRUE(run.wait(std::chrono::seconds(20)));
+  EXPECT_EQ(run.exit_code(), 2) << run.stderr_text();
+  EXPECT_FALSE(fs::exists(dir / "never")) << "a case a participant refuses must not start a run";
+}
+
 TEST(Processes, ReferenceCasesValidateInEveryProgram) {
   const auto dir = temp_dir("good-cases");
   for (const char* name : {"mock_flow", "mock_flow_implicit"})

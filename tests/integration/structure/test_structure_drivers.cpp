@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include "../coupling/process_runner.hpp"
@@ -101,6 +102,26 @@ TEST(RotorModes, BadOptionsGiveAClearErrorAndExitCodeTwo) {
     EXPECT_EQ(p.exit_code(), 2) << extra[0] << ": " << p.stderr_text();
     EXPECT_NE(p.stderr_text().find(extra[0]), std::string::npos) << p.stderr_text();
   }
+}
+
+// A bad cell in the measured-frequency file is reported with the file, line and column, not as a bare
+// conversion error.
+TEST(RotorModes, BadMeasuredFrequencyFileNamesFileAndLine) {
+  const auto dir = temp_dir("rotor-modes-bad-measured");
+  const fs::path csv = dir / "measured.csv";
+  std::ofstream(csv) << "rpm,kind,index,frequency_hz\n1000,flap,1,abc\n";
+  auto c = rotor::config::load_case_file(kHover);
+  ASSERT_TRUE(c.ok());
+  c.value->mutable_structure()->set_measured_frequencies(csv.string());
+  const fs::path case_file = dir / "case.pbtxt";
+  std::ofstream(case_file) << rotor::config::to_text(*c.value);
+  auto p = start({bin("rotor-modes"), case_file.string(), "--out", (dir / "out").string()},
+                 (dir / "log").string());
+  ASSERT_TRUE(p.wait(std::chrono::seconds(60)));
+  EXPECT_EQ(p.exit_code(), 2) << p.stderr_text();
+  EXPECT_NE(p.stderr_text().find(csv.string() + ":2: 'abc' in column frequency_hz is not a number"),
+            std::string::npos)
+      << p.stderr_text();
 }
 
 TEST(RotorBeam, ReadsALoadTableAndWritesTheResponse) {

@@ -2,10 +2,13 @@
 // path and line, many problems are reported in one pass, and text round-trips.
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -525,4 +528,90 @@ TEST(ReferenceCases, TrimmedForwardFlightIsAFlowOnlyCase) {
   ASSERT_TRUE(r.ok()) << rotor::config::format_problems(r.problems);
   EXPECT_TRUE(r.value->operating().has_trim());
   EXPECT_GT(r.value->operating().advance_ratio(), 0.0);
+}
+
+namespace {
+/// The minimal case with one substring replaced (it must occur).
+std::string minimal_with(const std::string& from, const std::string& to) {
+  std::string t = kMinimal;
+  const auto at = t.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) t.replace(at, from.size(), to);
+  return t;
+}
+}  // namespace
+
+// Values inside every field's own range that no solver can run, each reported with its field (found by
+// a fuzz campaign of the case files: these passed --validate and failed or went wrong at run time).
+TEST(ParseText, ImpossibleCombinationsNameTheirField) {
+  const struct {
+    std::string from, to, field, message;
+  } bad[] = {
+      {"name: \"minimal\"", "name: \"\"", "name", "not a usable run name"},
+      {"name: \"minimal\"", "name: \"/tmp/elsewhere\"", "name", "not a usable run name"},
+      {"name: \"minimal\"", "name: \"../up\"", "name", "not a usable run name"},
+      {"chord: 0.2216", "chord: 10", "rotor.chord", "against a blade of"},
+      {"chord: 0.2216", "chord: 1e-6", "rotor.chord", "against a blade of"},
+      {"rpm: 1000", "rpm: 20000", "operating.rpm", "tip Mach number of 14.999"},
+      {"structure { elements: 8 }", "structure { elements: 8 newmark_alpha: 0.01 newmark_delta: 1 }",
+       "structure.newmark_alpha", "not unconditionally stable"},
+      {"k_m1: 0.00665 k_m2: 0.0532 }", "k_m1: 0 k_m2: 0 }", "rotor.sections[0].k_m1", "no torsional inertia"},
+      {"mock_flow { component", "mock_flow { stations: [1.0] component", "mock_flow.stations", "one station"},
+      {"coupling { azimuth_step_deg: 10 }", "coupling { azimuth_step_deg: 10 revolutions: 0.01 }",
+       "coupling.revolutions", "is no step"},
+      {"coupling { azimuth_step_deg: 10 }", "coupling { azimuth_step_deg: 8.4e-8 }",
+       "coupling.azimuth_step_deg", "must be in [0.001, 90]"},
+      {"structure { elements: 8 }", "structure { elements: 8 damping { mode_1: \"flap99999\" } }",
+       "structure.damping.mode_1", "not a mode name"},
+      {"chord: 0.2216", "chord: 0.2216 airfoil: \"0099\"", "rotor.airfoil", "99 % thick"},
+      {"chord: 0.2216", "chord: 0.2216 airfoil: \"2012\"", "rotor.airfoil", "no position of maximum camber"},
+  };
+  for (const auto& b : bad) {
+    const auto r = rc::parse_case_text(minimal_with(b.from, b.to), "<string>");
+    const std::string report = rc::format_problems(r.problems);
+    const rc::Problem* p = nullptr;
+    for (const auto& q : r.problems)
+      if (q.field_path == b.field) p = &q;
+    ASSERT_NE(p, nullptr) << b.to << ":\n" << report;
+    EXPECT_NE(p->message.find(b.message), std::string::npos) << b.to << ": " << p->message;
+    EXPECT_FALSE(p->hint.empty()) << b.to;
+  }
+  EXPECT_TRUE(rc::parse_case_text(minimal_with("rpm: 1000", "rpm: 1500"), "<string>").ok());
+}
+
+// An error inside a one-line block names the field it is about, not the block, and the check goes on past
+// it: the other problems of the file are reported in the same pass.
+TEST(ParseText, ValueErrorInAOneLineBlockNamesTheFieldAndValidationGoesOn) {
+  std::string t = minimal_with("structure { elements: 8 }", "structure { coriolis: true elements: 1.5 }");
+  t.replace(t.find("chord: 0.2216"), 13, "chord: -1");
+  t.replace(t.find("coupling { azimuth_step_deg: 10 }"), 33, "coupling { azimuth_step_deg: \"ten\" }");
+  const auto r = rc::parse_case_text(t, "<string>");
+  ASSERT_FALSE(r.ok());
+  for (const char* field : {"structure.elements", "rotor.chord", "coupling.azimuth_step_deg"}) {
+    bool named = false;
+    for (const auto& q : r.problems) named = named || q.field_path == field;
+    EXPECT_TRUE(named) << field << "\n" << rc::format_problems(r.problems);
+  }
+  for (const auto& q : r.problems)
+    EXPECT_EQ(q.message.find("required field is missing"), std::string::npos)
+        << rc::format_problems(r.problems);
+}
+
+// A byte order mark is skipped; a pipe or device is refused at once instead of read (a FIFO would block).
+TEST(LoadFile, ByteOrderMarkIsSkippedAndSpecialFilesAreRefused) {
+  const fs::path dir = fs::temp_directory_path() / ("rotor-case-bom-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path bom = dir / "bom.pbtxt";
+  std::ofstream(bom, std::ios::binary) << "\xEF\xBB\xBF" << kMinimal;
+  const auto r = rc::load_case_file(bom.string());
+  EXPECT_TRUE(r.ok()) << rc::format_problems(r.problems);
+  const fs::path fifo = dir / "case.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto f = rc::load_case_file(fifo.string());
+  ASSERT_EQ(f.problems.size(), 1u);
+  EXPECT_NE(f.problems[0].message.find("not a regular file"), std::string::npos) << f.problems[0].message;
+  const auto z = rc::load_case_file("/dev/zero");
+  ASSERT_EQ(z.problems.size(), 1u);
+  EXPECT_NE(z.problems[0].message.find("not a regular file"), std::string::npos);
+  fs::remove_all(dir);
 }
