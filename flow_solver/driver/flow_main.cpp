@@ -99,15 +99,14 @@ void print_problems(std::vector<config::Problem> problems, const std::string& fi
 /// The effective case: file, overrides, then the schema validation again (an override can be out of
 /// range) and the driver's own checks. nullopt after printing the problems.
 std::optional<config::Case> effective_case(const app::Args& args) {
-  auto c = config::load_or_report(kProgram, args.positional[0], &kUsageFlow);
+  // the file's problems in one report, the driver's with their lines
+  auto c = config::load_or_report(kProgram, args.positional[0], &kUsageFlow, driver_problems);
   if (!c) return std::nullopt;
   apply_overrides(*c, overrides_of(args));
-  if (auto p = config::validate_case(*c, kUsageFlow); !p.empty()) {
+  auto p = config::validate_case(*c, kUsageFlow);
+  if (p.empty()) p = driver_problems(*c);
+  if (!p.empty()) {
     print_problems(p, args.positional[0], "after the command-line overrides: ");
-    return std::nullopt;
-  }
-  if (auto p = driver_problems(*c); !p.empty()) {
-    print_problems(p, args.positional[0], "");
     return std::nullopt;
   }
   return c;

@@ -16,10 +16,12 @@
 #include <google/protobuf/text_format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <regex>
@@ -521,7 +523,29 @@ Diagnostic relocate(Diagnostic d, const std::vector<std::string>& lines) {
 struct ParseOutcome {
   std::vector<Problem> problems;
   std::optional<Case> value;
+  std::function<std::pair<int, int>(const std::string&)> locate;
 };
+
+/// A dotted field path (as Problem::field_path) in the schema, as far as its names are fields.
+FieldPath path_in_schema(std::string_view dotted) {
+  FieldPath path;
+  const pb::Descriptor* d = Case::descriptor();
+  while (!dotted.empty() && d != nullptr) {
+    const std::size_t dot = dotted.find('.');
+    std::string_view part = dotted.substr(0, dot);
+    dotted = dot == std::string_view::npos ? std::string_view{} : dotted.substr(dot + 1);
+    int index = -1;
+    if (const std::size_t br = part.find('['); br != std::string_view::npos) {
+      std::from_chars(part.data() + br + 1, part.data() + part.size(), index);
+      part = part.substr(0, br);
+    }
+    const pb::FieldDescriptor* f = d->FindFieldByName(std::string(part));
+    if (f == nullptr) break;
+    path.push_back({f, index});
+    d = f->message_type();
+  }
+  return path;
+}
 
 ParseOutcome parse_and_validate(std::string_view text_view, const std::string& origin, const Usage* usage,
                                 const fs::path& base_dir) {
@@ -601,7 +625,13 @@ ParseOutcome parse_and_validate(std::string_view text_view, const std::string& o
       out.problems.push_back(
           {origin, detail::path_string(raw.path), line, col, std::move(raw.message), std::move(raw.hint)});
     }
-    if (parsed_first_time) out.value = std::move(attempt.message);
+    if (parsed_first_time) {
+      out.value = std::move(attempt.message);
+      std::shared_ptr<const ParseInfoTree> tree = std::move(attempt.tree);
+      out.locate = [tree](const std::string& field_path) {
+        return locate(tree.get(), path_in_schema(field_path));
+      };
+    }
   }
   std::stable_sort(out.problems.begin(), out.problems.end(), [](const Problem& a, const Problem& b) {
     return a.line != b.line ? a.line < b.line : a.column < b.column;
@@ -614,7 +644,7 @@ ParseOutcome parse_and_validate(std::string_view text_view, const std::string& o
 LoadResult parse_case_text(std::string_view text, std::string_view origin, const Usage* usage) {
   std::error_code ec;
   auto outcome = parse_and_validate(text, std::string(origin), usage, fs::current_path(ec));
-  return {std::move(outcome.value), std::move(outcome.problems)};
+  return {std::move(outcome.value), std::move(outcome.problems), std::move(outcome.locate)};
 }
 
 LoadResult load_case_file(const std::string& path, const Usage* usage) {
@@ -651,7 +681,7 @@ LoadResult load_case_file(const std::string& path, const Usage* usage) {
   const fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
   auto outcome = parse_and_validate(text, path, usage, dir);
   if (outcome.value) resolve_paths(*outcome.value, dir.string());
-  return {std::move(outcome.value), std::move(outcome.problems)};
+  return {std::move(outcome.value), std::move(outcome.problems), std::move(outcome.locate)};
 }
 
 void resolve_paths(Case& c, const std::string& base_dir) {

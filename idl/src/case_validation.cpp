@@ -450,9 +450,6 @@ void check_damping_mode(const std::string& dotted, const std::string& mode, Coll
   }
 }
 
-// Files are checked only where the participant that reads them runs: a case is validated again on each
-// node (possibly another machine without a shared file system), which must not fail for a file it never
-// opens.
 /// name: it names the output folder (runs/NAME...), so a path or an empty name would write elsewhere.
 void check_name(const Case& c, Collector& out) {
   static const std::regex pattern("[A-Za-z0-9][A-Za-z0-9_.+-]{0,127}");
@@ -542,6 +539,9 @@ void check_grid_size(const Case& c, Collector& out) {
             "use at most 4 million points (the reference grid 96 x 16 x 32 has 49 thousand)");
 }
 
+// Files are checked only where the participant that reads them runs: a case is validated again on each
+// node (possibly another machine without a shared file system), which must not fail for a file it never
+// opens.
 void check_cross_fields(const Case& c, const Usage& usage, const fs::path& base_dir, Collector& out) {
   bool geometry_ok = false;
   double root = 0, R = 0;

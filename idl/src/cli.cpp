@@ -1,9 +1,11 @@
 // Command-line conventions shared by every executable.
 #include "rotor/config/cli.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace rotor::config {
 
@@ -24,11 +26,14 @@ void print_problems(const std::string& program, const std::string& path, const L
 /// The schema's problems and, once the text parsed, the program's own.
 static LoadResult load_and_check(const std::string& path, const Usage* usage, const CaseChecks& checks) {
   LoadResult loaded = load_case_file(path, usage);
-  if (loaded.value && checks)
-    for (Problem p : checks(*loaded.value)) {
-      if (p.file.empty() || p.file == "<case>") p.file = path;
-      loaded.problems.push_back(std::move(p));
-    }
+  if (!loaded.value || !checks) return loaded;
+  for (Problem p : checks(*loaded.value)) {
+    if (p.file.empty() || p.file == "<case>") p.file = path;
+    if (p.line == 0 && loaded.locate) std::tie(p.line, p.column) = loaded.locate(p.field_path);
+    loaded.problems.push_back(std::move(p));
+  }
+  std::stable_sort(loaded.problems.begin(), loaded.problems.end(),
+                   [](const Problem& a, const Problem& b) { return a.line < b.line; });
   return loaded;
 }
 

@@ -237,6 +237,8 @@ TEST(Processes, BadCaseFilesGiveAClearErrorAndExitCodeTwo) {
 // gamma 1.4) is refused by rotor-run --validate and by rotor-run itself before anything starts, with the
 // participant's own message naming the field.
 TEST(Processes, ParticipantChecksRunBeforeTheLaunch) {
+  if (!fs::exists(bin("rotor-flow-node")))
+    GTEST_SKIP() << "built without the flow solver (ROTOR_WITH_FLOW=OFF, e.g. the sanitizer pass)";
   const auto dir = temp_dir("participant-checks");
   auto c = load(kCases + "mr1_hover.pbtxt");
   c.mutable_atmosphere()->set_gamma(1.3);
@@ -245,7 +247,11 @@ TEST(Processes, ParticipantChecksRunBeforeTheLaunch) {
     auto p = start({bin(prog), "--validate", case_file.string()}, (dir / "validate.log").string());
     ASSERT_TRUE(p.wait(std::chrono::seconds(20)));
     EXPECT_EQ(p.exit_code(), 2) << prog << "\n" << p.stderr_text();
-    EXPECT_NE(p.stderr_text().find("rotor-flow-node: " + case_file.string() + ": atmosphere.gamma"),
+    // the participant's message, at the field's line in the file
+    EXPECT_NE(p.stderr_text().find("rotor-flow-node: " + case_file.string() + ":"), std::string::npos)
+        << prog << "\n"
+        << p.stderr_text();
+    EXPECT_NE(p.stderr_text().find(": atmosphere.gamma: the flow solver is built for gamma = 1.4"),
               std::string::npos)
         << prog << "\n"
         << p.stderr_text();

@@ -615,3 +615,13 @@ TEST(LoadFile, ByteOrderMarkIsSkippedAndSpecialFilesAreRefused) {
   EXPECT_NE(z.problems[0].message.find("not a regular file"), std::string::npos);
   fs::remove_all(dir);
 }
+
+// Checks made after the load (a solver's own) get the line of the field they name.
+TEST(ParseText, LocateGivesTheLineOfAFieldPath) {
+  const auto r = rc::parse_case_text(kMinimal, "<string>");
+  ASSERT_TRUE(r.ok() && r.locate);
+  EXPECT_EQ(r.locate("rotor.chord"), std::make_pair(7, 3));
+  EXPECT_EQ(r.locate("rotor.sections[1].ei_flap").first, 9);
+  EXPECT_EQ(r.locate("coupling.revolutions").first, 14);  // not given: its block's line
+  EXPECT_EQ(r.locate("no.such.field"), std::make_pair(0, 0));
+}

@@ -8,9 +8,11 @@
 //   const rotor::config::Case& c = *loaded.value;
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rotor/case.pb.h"
@@ -32,6 +34,10 @@ struct LoadResult {
   /// syntax or type error, even when parsing recovered from it to report later problems.
   std::optional<Case> value;
   std::vector<Problem> problems;  ///< empty when the case is valid
+  /// Line and column (1-based) of a field path (e.g. "flow.grid.chordwise") in the text: the field, or
+  /// the nearest enclosing block given; {0, 0} when unknown. Set when the text parsed (for checks made
+  /// after the load, e.g. a solver's own).
+  std::function<std::pair<int, int>(const std::string& field_path)> locate;
   bool ok() const { return value.has_value() && problems.empty(); }
 };
 
