@@ -16,7 +16,6 @@
 #include <google/protobuf/text_format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -526,27 +525,6 @@ struct ParseOutcome {
   std::function<std::pair<int, int>(const std::string&)> locate;
 };
 
-/// A dotted field path (as Problem::field_path) in the schema, as far as its names are fields.
-FieldPath path_in_schema(std::string_view dotted) {
-  FieldPath path;
-  const pb::Descriptor* d = Case::descriptor();
-  while (!dotted.empty() && d != nullptr) {
-    const std::size_t dot = dotted.find('.');
-    std::string_view part = dotted.substr(0, dot);
-    dotted = dot == std::string_view::npos ? std::string_view{} : dotted.substr(dot + 1);
-    int index = -1;
-    if (const std::size_t br = part.find('['); br != std::string_view::npos) {
-      std::from_chars(part.data() + br + 1, part.data() + part.size(), index);
-      part = part.substr(0, br);
-    }
-    const pb::FieldDescriptor* f = d->FindFieldByName(std::string(part));
-    if (f == nullptr) break;
-    path.push_back({f, index});
-    d = f->message_type();
-  }
-  return path;
-}
-
 ParseOutcome parse_and_validate(std::string_view text_view, const std::string& origin, const Usage* usage,
                                 const fs::path& base_dir) {
   ParseOutcome out;
@@ -629,7 +607,7 @@ ParseOutcome parse_and_validate(std::string_view text_view, const std::string& o
       out.value = std::move(attempt.message);
       std::shared_ptr<const ParseInfoTree> tree = std::move(attempt.tree);
       out.locate = [tree](const std::string& field_path) {
-        return locate(tree.get(), path_in_schema(field_path));
+        return locate(tree.get(), detail::make_path(field_path, false));
       };
     }
   }

@@ -33,9 +33,9 @@ struct RawProblem {
 /// "rotor.sections[2].ei_flap".
 std::string path_string(const FieldPath& path);
 
-/// Resolves "rotor.sections[2].ei_flap" against the Case descriptor. Fields must exist (programming error
-/// otherwise: asserted in debug builds, the path is cut at the first unknown name in release builds).
-FieldPath make_path(std::string_view dotted);
+/// Resolves "rotor.sections[2].ei_flap" against the Case descriptor, cut at the first name that is not a
+/// field. With `known` (the validator's own paths) every name must be a field: asserted in debug builds.
+FieldPath make_path(std::string_view dotted, bool known = true);
 
 /// Generic schema walk plus the cross-field rules. Relative file names are checked against `base_dir`.
 std::vector<RawProblem> validate_raw(const Case& c, const Usage& usage,

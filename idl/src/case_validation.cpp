@@ -55,7 +55,7 @@ std::string path_string(const FieldPath& path) {
   return s;
 }
 
-FieldPath make_path(std::string_view dotted) {
+FieldPath make_path(std::string_view dotted, [[maybe_unused]] bool known) {
   FieldPath path;
   const pb::Descriptor* d = Case::descriptor();
   while (!dotted.empty() && d != nullptr) {
@@ -68,7 +68,7 @@ FieldPath make_path(std::string_view dotted) {
       part = part.substr(0, br);
     }
     const pb::FieldDescriptor* f = d->FindFieldByName(std::string(part));
-    assert(f != nullptr && "make_path: no such field in the case schema");
+    assert((f != nullptr || !known) && "make_path: no such field in the case schema");
     if (f == nullptr) break;
     path.push_back({f, index});
     d = f->message_type();
