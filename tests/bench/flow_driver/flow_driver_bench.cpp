@@ -1,8 +1,11 @@
 // Benchmarks of the rotor-aerodynamics issue (issue 5), on rotor-flow's own march (flow_run.hpp):
-//   BM_HoverConverged   wall time to a converged hover solution of cases/caradonna_tung_8deg_2500rpm.pbtxt
-//                       on its reference grid (97 x 16 x 32 with the odd chordwise count, 0.25 deg steps,
-//                       BEM inflow): spin-up, then AF steps until the thrust settles (the driver's stop
-//                       test). Counters: steps, azimuth_deg marched, s_per_step, ct.
+//   BM_HoverConverged   wall time to a converged hover solution of the 2500 rpm Caradonna-Tung case on its
+//                       reference grid (97 x 16 x 32 with the odd chordwise count, 0.25 deg steps):
+//                       /bem: cases/caradonna_tung_8deg_2500rpm.pbtxt (BEM inflow), spin-up, then AF steps
+//                       until the thrust settles (the driver's stop test); /measured_wake:
+//                       cases/caradonna_tung_8deg_2500rpm_measured_wake.pbtxt (the configuration that meets
+//                       the validation gates), the same until the prescribed-wake loop has settled too.
+//                       Counters: steps, azimuth_deg marched, s_per_step, ct.
 //   BM_ForwardRevolution  one forward-flight revolution (1440 steps of 0.25 deg) of the MR-1 model rotor,
 //                       cases/mr1_forward.pbtxt (rigid blade: rotor-flow ignores the structure section;
 //                       mu 0.25, M_tip 0.60, 97 x 16 x 32): the hover start is marched untimed in every
@@ -51,9 +54,9 @@ double ct_of(const fd::RotorSetup& r, const fd::Outcome& o) {
   return r.blades * o.blade.thrust / (r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * v * v);
 }
 
-void BM_HoverConverged(benchmark::State& state) {
+void BM_HoverConverged(benchmark::State& state, const char* case_file) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  const fd::RotorSetup r = setup_of("caradonna_tung_8deg_2500rpm.pbtxt");
+  const fd::RotorSetup r = setup_of(case_file);
   const std::atomic<bool> stop{false};
   fd::Outcome o;
   for (auto _ : state) {
@@ -69,7 +72,18 @@ void BM_HoverConverged(benchmark::State& state) {
   state.counters["ct"] = ct_of(r, o);
   state.SetLabel(o.stop_reason);
 }
-BENCHMARK(BM_HoverConverged)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HoverConverged, bem, "caradonna_tung_8deg_2500rpm.pbtxt")
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_HoverConverged, measured_wake, "caradonna_tung_8deg_2500rpm_measured_wake.pbtxt")
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 void BM_ForwardRevolution(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
