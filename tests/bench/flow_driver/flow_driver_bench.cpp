@@ -54,6 +54,11 @@ double ct_of(const fd::RotorSetup& r, const fd::Outcome& o) {
   return r.blades * o.blade.thrust / (r.rho_inf * std::numbers::pi * r.radius_m * r.radius_m * v * v);
 }
 
+/// Every benchmark here: /threads:1 and /threads:2, in seconds of wall time.
+void on_one_and_two_threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+}
+
 void BM_HoverConverged(benchmark::State& state, const char* case_file) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   const fd::RotorSetup r = setup_of(case_file);
@@ -72,18 +77,9 @@ void BM_HoverConverged(benchmark::State& state, const char* case_file) {
   state.counters["ct"] = ct_of(r, o);
   state.SetLabel(o.stop_reason);
 }
-BENCHMARK_CAPTURE(BM_HoverConverged, bem, "caradonna_tung_8deg_2500rpm.pbtxt")
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_HoverConverged, bem, "caradonna_tung_8deg_2500rpm.pbtxt")->Apply(on_one_and_two_threads);
 BENCHMARK_CAPTURE(BM_HoverConverged, measured_wake, "caradonna_tung_8deg_2500rpm_measured_wake.pbtxt")
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+    ->Apply(on_one_and_two_threads);
 
 void BM_ForwardRevolution(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
@@ -111,6 +107,6 @@ void BM_ForwardRevolution(benchmark::State& state) {
   state.counters["ct"] = ct_of(r, o);
   state.SetLabel(o.stop_reason);
 }
-BENCHMARK(BM_ForwardRevolution)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_ForwardRevolution)->Apply(on_one_and_two_threads);
 
 }  // namespace
