@@ -768,7 +768,7 @@ void fold_density(const detail::DensityRow& row, int i, const detail::DensityPar
 
 }  // namespace
 
-void PotentialSolver::plane_density(int k, bool steady) {
+void PotentialSolver::plane_density(int k, bool steady, bool residual_inputs) {
   const Grid& g = g_;
   detail::DensityParams prm;
   prm.time_levels = steady ? 0 : (opt_.time_scheme == TimeScheme::BDF2 && have_nm1_) ? 3 : 2;
@@ -776,6 +776,7 @@ void PotentialSolver::plane_density(int k, bool steady) {
   prm.span = dims_ == 3;
   prm.gm1 = kGm1;
   prm.arg_floor = kArgFloor;
+  prm.residual_inputs = residual_inputs;
   const double M2c = opt_.mach_c * opt_.mach_c;
   const auto ni = static_cast<std::size_t>(g.ni);
   for (int j = 0; j < g.nj; ++j) {
@@ -790,7 +791,7 @@ void PotentialSolver::plane_density(int k, bool steady) {
     for (int i = 1; j == 0 && dims_ == 3 && i + 1 < g.ni; ++i)
       if (is_fold(i, 0, k)) fold_density(row, i, prm);
     // nu_ holds M^2 here; the switch for the whole row
-    detail::switch_from_mach2(&nu_[n0], ni, opt_.nu_c, M2c, opt_.switch_smoothing);
+    if (residual_inputs) detail::switch_from_mach2(&nu_[n0], ni, opt_.nu_c, M2c, opt_.switch_smoothing);
   }
   for (int i = 0; i < g.ni; ++i) {
     const std::size_t ng = g.idx(i, -1, k);
@@ -802,14 +803,14 @@ void PotentialSolver::plane_density(int k, bool steady) {
   }
 }
 
-void PotentialSolver::compute_density(bool steady) {
+void PotentialSolver::compute_density(bool steady, bool residual_inputs) {
   // contiguous blocks of planes, as in the flux, balance and sweep passes, so each thread reads what
   // it wrote (round-robin planes balanced the scalar switch of the near-sonic outboard planes, but
   // cost more in cache traffic once the switch was vectorised; dynamic scheduling was slower still)
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g_.nk; ++k) {
     for (int j = -1; j < g_.nj; ++j) row_differences(j, k);
-    plane_density(k, steady);
+    plane_density(k, steady, residual_inputs);
   }
 }
 
@@ -1035,7 +1036,7 @@ void PotentialSolver::restore(const SolverState& s) {
   each_level(*this, s, [](auto& mine, const auto& saved) { mine = saved; });
   // the levels before n are overwritten when the next step shifts the history
   phi_nm1_ = phi_n_, mass_nm1_ = mass_n_, vol_nm1_ = vol_n_, gamma_nm1_ = gamma_n_;
-  compute_density(false);  // rho, a^2, gradient and switch of the state, as the step that made it left them
+  compute_density(false, false);  // rho, a^2 and gradient of the state, as the step that made it left them
 }
 
 void PotentialSolver::set_induced_velocity(std::vector<Vec3> v) {
@@ -1578,11 +1579,11 @@ SolveStatus PotentialSolver::step(std::vector<IterationRecord>* history) {
     const bool held = opt_.kutta_update == KuttaUpdate::OncePerStep;
     if (held) project(false);  // Gamma^{n+1} (Kutta and wake convection) and the cut jumps it sets
     // The final state needs its density (for the mass term of the next step) but not its flux
-    // balance: the next step evaluates that on the moved grid anyway. A growing correction stands in
-    // for a growing residual.
+    // balance, switch or contravariant velocities: the next step evaluates those on the moved grid
+    // anyway. A growing correction stands in for a growing residual.
     if (held || !evaluated) {
       ScopedTimer timer(times_.residual);
-      compute_density(false);
+      compute_density(false, false);
     }
     if (!evaluated) status = check_final_update(backup, dphi_first, dphi_last);
   }

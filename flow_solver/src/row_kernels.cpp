@@ -12,8 +12,9 @@ namespace {
 // One pass over the row: the density pass is memory-bound (some thirty doubles per node), so the
 // gradient is not stored and re-read, and the area vectors are read once. TL: time levels of Phi_t
 // (0 steady, 2 backward Euler, 3 BDF2); GRAD: compute the gradient from the differences (else take
-// r.grad). The arithmetic follows the Vec3 operators it replaced.
-template <int TL, bool GRAD>
+// r.grad); RES: also M^2 and the contravariant velocities (DensityParams::residual_inputs). The
+// arithmetic follows the Vec3 operators it replaced.
+template <int TL, bool GRAD, bool RES>
 [[gnu::always_inline]] inline void density_loop(const DensityRow& r, std::size_t count,
                                                 const DensityParams& p) {
   const double* __restrict d0 = r.d0, * __restrict d1 = r.d1, * __restrict d2 = r.d2;
@@ -48,24 +49,35 @@ template <int TL, bool GRAD>
     const double arg = floor < b ? b : floor;  // std::max(floor, b), which GCC vectorises; std::fmax not
     a2[i] = arg;
     rho[i] = arg * arg * std::sqrt(arg);  // arg^(1/(gamma-1)) = arg^2.5
-    // type of the equation in the moving coordinates: the velocity relative to the grid
-    const double rx = qx - xd[i].x, ry = qy - xd[i].y, rz = qz - xd[i].z;
-    m2[i] = (rx * rx + ry * ry + rz * rz) / arg;
-    uc0[i] = (s0[i].x * rx + s0[i].y * ry + s0[i].z * rz) * iv;
-    uc1[i] = (s1[i].x * rx + s1[i].y * ry + s1[i].z * rz) * iv;
-    uc2[i] = span * ((s2[i].x * rx + s2[i].y * ry + s2[i].z * rz) * iv);
+    if constexpr (RES) {
+      // type of the equation in the moving coordinates: the velocity relative to the grid
+      const double rx = qx - xd[i].x, ry = qy - xd[i].y, rz = qz - xd[i].z;
+      m2[i] = (rx * rx + ry * ry + rz * rz) / arg;
+      uc0[i] = (s0[i].x * rx + s0[i].y * ry + s0[i].z * rz) * iv;
+      uc1[i] = (s1[i].x * rx + s1[i].y * ry + s1[i].z * rz) * iv;
+      uc2[i] = span * ((s2[i].x * rx + s2[i].y * ry + s2[i].z * rz) * iv);
+    }
   }
+}
+
+template <bool GRAD, bool RES>
+[[gnu::always_inline]] inline void density_levels(const DensityRow& r, std::size_t count,
+                                                  const DensityParams& p) {
+  if (p.time_levels == 3)
+    density_loop<3, GRAD, RES>(r, count, p);
+  else if (p.time_levels == 2)
+    density_loop<2, GRAD, RES>(r, count, p);
+  else
+    density_loop<0, GRAD, RES>(r, count, p);
 }
 
 template <bool GRAD>
 [[gnu::always_inline]] inline void density_dispatch(const DensityRow& r, std::size_t count,
                                                     const DensityParams& p) {
-  if (p.time_levels == 3)
-    density_loop<3, GRAD>(r, count, p);
-  else if (p.time_levels == 2)
-    density_loop<2, GRAD>(r, count, p);
+  if (p.residual_inputs)
+    density_levels<GRAD, true>(r, count, p);
   else
-    density_loop<0, GRAD>(r, count, p);
+    density_levels<GRAD, false>(r, count, p);
 }
 
 // Faces of one direction D over [begin, end); BIAS/LO/HI as flux_span (compile-time, so the loop has

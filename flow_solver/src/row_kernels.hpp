@@ -26,12 +26,15 @@ struct DensityParams {
   bool span = true;  ///< 3-D: the zeta contravariant velocity (0 in 2-D)
   double gm1 = 0.4;
   double arg_floor = 1e-3;
+  /// Also M^2 and the contravariant velocities (the inputs of the switch, the fluxes and the sweeps);
+  /// false: the gradient, a^2 and density of the state only (what a finished time step needs).
+  bool residual_inputs = true;
 };
 
 /// grad = (d0 s0 + d1 s1 + d2 s2) / vol over the row, then what density_from_gradients computes.
 void density_row(const DensityRow& r, std::size_t count, const DensityParams& p);
 /// From r.grad: a^2 = 1 - (gamma - 1)(Phi_t - xdot.grad + q^2/2 - V_f^2/2) (floored), rho = a^5 (gamma
-/// 1.4), M^2 and the contravariant velocities of q - xdot, q = grad - V_f.
+/// 1.4), and with p.residual_inputs M^2 and the contravariant velocities of q - xdot, q = grad - V_f.
 void density_from_gradients(const DensityRow& r, std::size_t count, const DensityParams& p);
 
 /// Pointers to the first node n0 of a row; the faces are those between node n and n + s (s the

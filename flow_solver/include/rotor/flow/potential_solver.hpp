@@ -258,8 +258,10 @@ class PotentialSolver {
     std::vector<int> supersonic, count, imax;  // imax: i of the row's largest |residual|
   };
   void row_differences(int j, int k);
-  void plane_density(int k, bool steady);
-  void compute_density(bool steady);
+  void plane_density(int k, bool steady, bool residual_inputs);
+  // residual_inputs false: the gradient, a^2 and density of the state only, without the switch and
+  // the contravariant velocities, which only a residual evaluation (that recomputes them) reads
+  void compute_density(bool steady, bool residual_inputs = true);
   template <int D>
   void row_fluxes(int j, int k);
   void plane_fluxes(int k);
