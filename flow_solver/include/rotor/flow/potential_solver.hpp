@@ -132,6 +132,8 @@ struct IterationRecord {
   double residual_l2 = 0.0;  ///< RMS of J-scaled mass residual over solved nodes
   double residual_max = 0.0;
   double dphi_max = 0.0;
+  /// Nodes whose artificial-density switch is on (nu > 0). With the rounded switch (switch_smoothing)
+  /// that begins somewhat below M_c; blocks of nodes below the band count as off.
   int supersonic_points = 0;
   /// Grid indices (i, j, k) of the node with the largest |J-scaled residual| (residual_max); -1 before
   /// an evaluation. Where the norm sits matters as much as its size: on the rotor grids most of it is
