@@ -18,9 +18,12 @@
 // bare tridiagonal sweeps (all xi-, eta- and zeta-lines, in the solver's line order) of the same array,
 // timed in the same process on the same thread count. The cpu_* counters repeat the step time and the
 // ratio in process CPU time (all threads), which other load on a shared machine does not inflate.
-// BM_BareSweeps times those sweeps alone.
+// BM_BareSweeps times those sweeps alone. ms_traffic_floor is the memory-traffic floor of a step with
+// the same number of sub-iterations (TrafficFloor: the arrays any implementation must stream, plus the
+// bare sweeps), floor_over_3sweeps its ratio to the bare sweeps and step_over_floor the step's to it;
+// BM_TrafficFloor times the floor alone.
 // Targets of the issue (reported, not asserted): one revolution < 20 s on one core, >= 1.7x on two
-// threads, a full step within 4x of the three bare sweeps.
+// threads, a full step within 4x of the three bare sweeps (below the floor with two sub-iterations).
 //
 // Quick run: bench_flow --benchmark_filter='BM_RotorSteps/steps:60/'  (both thread counts, all scales)
 // On a shared machine: OMP_WAIT_POLICY=passive bench_flow ... (see thread_cpu_seconds()).
@@ -177,6 +180,102 @@ class BareSweeps {
   std::vector<double> a_, b_, c_, x_, x0_, cp_, dp_;
 };
 
+// The memory-traffic floor of a hover time step with this discretisation: each per-node array that a
+// sub-iteration must read from an earlier pass or step, and each it must leave for a later one, is
+// streamed once (no arithmetic but a sum), as if every pass of the step were fused into one and its
+// intermediates never left the cache; the three sweeps are the bare ones. Per sub-iteration: the
+// residual reads Phi, Phi_n, the previous mass, the volume, the geometric volume, the three node area
+// vectors, the frame velocity, the nine face flux coefficients, the three face volume fluxes and the
+// frame divergence (30 doubles) and leaves the right-hand side, three face densities, three
+// contravariant velocities and the sweep scale (8) for the sweeps; the update reads Phi and the
+// correction and writes Phi. The end of the step reads Phi, Phi_n, the geometric volume, the area
+// vectors and the frame velocity (15) and writes the density. Left out (so this is a lower bound): the
+// arithmetic, the switch's exp and log1p, the boundary conditions, the sweeps' coefficient assembly
+// and the metrics of a moving grid. A step time divided by this floor is how far the step is from the
+// best any implementation storing double metrics could do on this machine.
+class TrafficFloor {
+ public:
+  explicit TrafficFloor(const GridSize& n)
+      : size_(static_cast<std::size_t>(n.ni) * (n.nj + 1) * n.nk), sweeps_(n) {
+    for (auto& a : arrays_) a.assign(size_, 1.0);
+  }
+  void reset() { sweeps_.reset(); }
+  void run(int subiterations) {
+    for (int p = 0; p < subiterations; ++p) {
+      stream(kResidualIn, kResidualInCount, kResidualOut, kResidualOutCount);
+      sweeps_.run();
+      stream(kUpdateIn, 2, kUpdateOut, 1);
+    }
+    stream(kDensityIn, kDensityInCount, kDensityOut, 1);
+  }
+  const double* data() const { return arrays_[kPhi].data(); }
+
+ private:
+  // array indices: single doubles, then the first of each group of three or nine
+  enum : int {
+    kPhi,
+    kPhiN,
+    kMassN,
+    kVol,
+    kVolGeo,
+    kRhs,
+    kScale,
+    kRho,
+    kDivFrame,
+    kArea = 9,
+    kVf = 18,
+    kFaceCoef = 21,
+    kFaceFlux = 30,
+    kFaceRho = 33,
+    kContra = 36,
+    kCount = 39
+  };
+  static constexpr int kResidualInCount = 30, kResidualOutCount = 8, kDensityInCount = 15;
+  static constexpr int kResidualIn[kResidualInCount] = {
+      kPhi,          kPhiN,         kMassN,        kVol,          kVolGeo,       kDivFrame,
+      kArea,         kArea + 1,     kArea + 2,     kArea + 3,     kArea + 4,     kArea + 5,
+      kArea + 6,     kArea + 7,     kArea + 8,     kVf,           kVf + 1,       kVf + 2,
+      kFaceCoef,     kFaceCoef + 1, kFaceCoef + 2, kFaceCoef + 3, kFaceCoef + 4, kFaceCoef + 5,
+      kFaceCoef + 6, kFaceCoef + 7, kFaceCoef + 8, kFaceFlux,     kFaceFlux + 1, kFaceFlux + 2};
+  static constexpr int kResidualOut[kResidualOutCount] = {kRhs,         kScale,  kFaceRho,    kFaceRho + 1,
+                                                          kFaceRho + 2, kContra, kContra + 1, kContra + 2};
+  static constexpr int kUpdateIn[2] = {kPhi, kRhs}, kUpdateOut[1] = {kPhi};
+  static constexpr int kDensityIn[kDensityInCount] = {kPhi,      kPhiN,     kVolGeo,   kArea,     kArea + 1,
+                                                      kArea + 2, kArea + 3, kArea + 4, kArea + 5, kArea + 6,
+                                                      kArea + 7, kArea + 8, kVf,       kVf + 1,   kVf + 2};
+  static constexpr int kDensityOut[1] = {kRho};
+
+  // Blocks of the node range, each read array added into a cache-resident block sum (four arrays per
+  // pass, so the loop is bound by memory, not by the sum's loads and stores), which every written
+  // array receives. The blocks split over the threads like the solver's static plane blocks.
+  void stream(const int* in, int nin, const int* out, int nout) {
+    constexpr std::size_t kBlock = 512;
+    const std::size_t blocks = (size_ + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      const std::size_t b = blk * kBlock, len = std::min(size_, b + kBlock) - b;
+      double sum[kBlock] = {};
+      int a = 0;
+      for (; a + 4 <= nin; a += 4) {
+        const double *p = arrays_[in[a]].data() + b, *q = arrays_[in[a + 1]].data() + b;
+        const double *u = arrays_[in[a + 2]].data() + b, *v = arrays_[in[a + 3]].data() + b;
+        for (std::size_t i = 0; i < len; ++i) sum[i] += (p[i] + q[i]) + (u[i] + v[i]);
+      }
+      for (; a < nin; ++a) {
+        const double* p = arrays_[in[a]].data() + b;
+        for (std::size_t i = 0; i < len; ++i) sum[i] += p[i];
+      }
+      for (int o = 0; o < nout; ++o) {
+        double* w = arrays_[out[o]].data() + b;
+        for (std::size_t i = 0; i < len; ++i) w[i] = 1e-3 * sum[i];  // bounded: values stay near 1
+      }
+    }
+  }
+  std::size_t size_;
+  BareSweeps sweeps_;
+  std::vector<double> arrays_[kCount];
+};
+
 // CPU time of the whole process (all threads) [s]. On a shared machine the wall time includes the time
 // other processes held the cores; on one thread the CPU time is what the step costs on an idle core.
 double process_cpu_seconds() {
@@ -212,23 +311,36 @@ struct SweepTimes {
   double wall = 0, cpu = 0;  // medians over the repetitions [s]
 };
 
-// Median wall and CPU time of `reps` runs of the three bare sweeps.
-SweepTimes bare_sweeps_seconds(const GridSize& n, int reps) {
-  BareSweeps bs(n);
-  bs.run();  // touch the pages and warm the caches once
+// Median wall and CPU time of `reps` runs of `run` (after one untimed run that touches the pages
+// and warms the caches), each after `reset`.
+template <class Reset, class Run, class Data>
+SweepTimes median_seconds(int reps, Reset reset, Run run, Data data) {
+  run();
   std::vector<double> wall(reps), cpu(reps);
   for (int m = 0; m < reps; ++m) {
-    bs.reset();
+    reset();
     const double c0 = process_cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    bs.run();
+    run();
     wall[m] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu[m] = process_cpu_seconds() - c0;
-    benchmark::DoNotOptimize(bs.x().data());
+    benchmark::DoNotOptimize(data());
   }
   std::nth_element(wall.begin(), wall.begin() + reps / 2, wall.end());
   std::nth_element(cpu.begin(), cpu.begin() + reps / 2, cpu.end());
   return {wall[reps / 2], cpu[reps / 2]};
+}
+
+SweepTimes bare_sweeps_seconds(const GridSize& n, int reps) {
+  BareSweeps bs(n);
+  return median_seconds(
+      reps, [&] { bs.reset(); }, [&] { bs.run(); }, [&] { return bs.x().data(); });
+}
+
+SweepTimes traffic_floor_seconds(const GridSize& n, int subiterations, int reps) {
+  TrafficFloor tf(n);
+  return median_seconds(
+      reps, [&] { tf.reset(); }, [&] { tf.run(subiterations); }, [&] { return tf.data(); });
 }
 
 void BM_RotorSteps(benchmark::State& state) {
@@ -281,6 +393,7 @@ void BM_RotorSteps(benchmark::State& state) {
   }
   const double per_step = step_seconds / steps;
   const SweepTimes sweeps3 = bare_sweeps_seconds(n, 21);
+  const SweepTimes floor = traffic_floor_seconds(n, subiterations, 21);
   state.counters["threads"] = threads;
   state.counters["gridpoints"] = points;
   state.counters["ms_per_step"] = 1e3 * per_step;
@@ -299,6 +412,9 @@ void BM_RotorSteps(benchmark::State& state) {
       1.0 - (pt.metrics + pt.residual + pt.sweeps + pt.boundary + motion_seconds) / total;
   state.counters["ms_3_bare_sweeps"] = 1e3 * sweeps3.wall;
   state.counters["step_over_3sweeps"] = per_step / sweeps3.wall;
+  state.counters["ms_traffic_floor"] = 1e3 * floor.wall;
+  state.counters["floor_over_3sweeps"] = floor.wall / sweeps3.wall;
+  state.counters["step_over_floor"] = per_step / floor.wall;
   // Process CPU time (all threads): robust against other load on the machine; on one thread it is the
   // idle-core cost, on two threads the sum over both.
   state.counters["cpu_ms_per_step"] = 1e3 * step_cpu / steps;
@@ -344,6 +460,32 @@ void BM_BareSweeps(benchmark::State& state) {
 BENCHMARK(BM_BareSweeps)
     ->ArgNames({"threads", "scale"})
     ->ArgsProduct({{1, 2}, {1, 2, 4}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The traffic floor of a step (TrafficFloor) and its ratio to the three bare sweeps, measured
+// together: the bound the issue's 4x target sits against.
+void BM_TrafficFloor(benchmark::State& state) {
+  const GridSize n = grid_size(1);
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const int subiterations = static_cast<int>(state.range(1));
+  TrafficFloor tf(n);
+  for (auto _ : state) {
+    state.PauseTiming();
+    tf.reset();
+    state.ResumeTiming();
+    tf.run(subiterations);
+    benchmark::DoNotOptimize(tf.data());
+  }
+  const SweepTimes sweeps3 = bare_sweeps_seconds(n, 21);
+  const SweepTimes floor = traffic_floor_seconds(n, subiterations, 21);
+  state.counters["ms_3_bare_sweeps"] = 1e3 * sweeps3.wall;
+  state.counters["ms_traffic_floor"] = 1e3 * floor.wall;
+  state.counters["floor_over_3sweeps"] = floor.wall / sweeps3.wall;
+}
+BENCHMARK(BM_TrafficFloor)
+    ->ArgNames({"threads", "subits"})
+    ->ArgsProduct({{1, 2}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
