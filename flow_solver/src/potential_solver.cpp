@@ -736,18 +736,34 @@ void PotentialSolver::apply_boundary_conditions(bool steady) {
 }
 
 // Node differences of Phi along d for the row (j, k) (j = -1 is the ghost row): central inside, diff()'s
-// one-sided ends.
+// one-sided ends. Along eta and zeta the whole row has one stencil; inside a line it is the central
+// difference, which then runs as a plain loop (the same operations as line_diff's).
 void PotentialSolver::row_differences(int j, int k) {
   const Grid& g = g_;
   const double* phi = phi_.data();
   const std::size_t n0 = g.idx(0, j, k), s1 = stride_[1], s2 = stride_[2];
   double *d0 = dphi_d_[0].data(), *d1 = dphi_d_[1].data(), *d2 = dphi_d_[2].data();
-  for (int i = 0; i < g.ni; ++i) {
-    const std::size_t n = n0 + i;
-    d0[n] = line_diff(phi, n, 1, i, 0, g.ni - 1);
-    d1[n] = line_diff(phi, n, s1, j, -1, g.nj - 1);
-    d2[n] = dims_ == 2 ? 0.0 : line_diff(phi, n, s2, k, 0, g.nk - 1);
+  const auto central = [phi](double* __restrict d, std::size_t a, std::size_t b, std::size_t s) {
+    for (std::size_t n = a; n < b; ++n) d[n] = (phi[n + s] - phi[n - s]) * 0.5;
+  };
+  const std::size_t end = n0 + static_cast<std::size_t>(g.ni);
+  if (g.ni >= 3) {
+    d0[n0] = line_diff(phi, n0, 1, 0, 0, g.ni - 1);
+    central(d0, n0 + 1, end - 1, 1);
+    d0[end - 1] = line_diff(phi, end - 1, 1, g.ni - 1, 0, g.ni - 1);
+  } else {
+    for (int i = 0; i < g.ni; ++i) d0[n0 + i] = line_diff(phi, n0 + i, 1, i, 0, g.ni - 1);
   }
+  if (j > -1 && j < g.nj - 1)
+    central(d1, n0, end, s1);
+  else
+    for (int i = 0; i < g.ni; ++i) d1[n0 + i] = line_diff(phi, n0 + i, s1, j, -1, g.nj - 1);
+  if (dims_ == 2)
+    std::fill(d2 + n0, d2 + end, 0.0);
+  else if (k > 0 && k < g.nk - 1)
+    central(d2, n0, end, s2);
+  else
+    for (int i = 0; i < g.ni; ++i) d2[n0 + i] = line_diff(phi, n0 + i, s2, k, 0, g.nk - 1);
 }
 
 // Gradient, Bernoulli density, switch and contravariant velocities of the nodes of plane k (j >= 0),
@@ -876,34 +892,98 @@ void PotentialSolver::plane_fluxes(int k) {
   }
 }
 
+namespace {
+
+// Inputs of the mass balance of a run of nodes.
+struct BalanceSpan {
+  const double *rho, *div_frame, *vol, *mass_n, *mass_nm1;
+  const double* flux[3];
+  std::size_t stride[3];
+  double dt;
+  double* res;
+};
+
+// The balance of the nodes [n0, n1), all solved and off the wall: TL 0 steady, 2 backward Euler, 3
+// BDF2; D the number of flux directions. The same operations in the same order as the general loop
+// of plane_residual.
+template <int TL, int D>
+void balance_span(const BalanceSpan& b, std::size_t n0, std::size_t n1) {
+  const double* __restrict rho = b.rho;
+  const double* __restrict div = b.div_frame;
+  double* __restrict res = b.res;
+  for (std::size_t n = n0; n < n1; ++n) {
+    double r = rho[n] * div[n];
+    for (int d = 0; d < D; ++d) r += b.flux[d][n] - b.flux[d][n - b.stride[d]];
+    if constexpr (TL != 0) {
+      const double mass = rho[n] * b.vol[n];
+      r += TL == 3 ? (3.0 * mass - 4.0 * b.mass_n[n] + b.mass_nm1[n]) / (2.0 * b.dt)
+                   : (mass - b.mass_n[n]) / b.dt;
+    }
+    res[n] = r;
+  }
+}
+
+template <int TL>
+void balance_span_dims(const BalanceSpan& b, int dims, std::size_t n0, std::size_t n1) {
+  if (dims == 3)
+    balance_span<TL, 3>(b, n0, n1);
+  else
+    balance_span<TL, 2>(b, n0, n1);
+}
+
+}  // namespace
+
+// Mass balance of the node n = (i, j, k) of any kind (the general case of plane_residual).
+double PotentialSolver::node_balance(int i, int k, std::size_t n, bool steady, bool bdf2) const {
+  const bool wall = kind_[n] == NodeKind::Wall;
+  double r = rho_[n] * div_frame_[n];
+  for (int d = 0; d < dims_; ++d) {
+    const NodeArray& flux = scratch_flux_[d];
+    // wall half cell: twice (upper face - wall face); the wall face carries the transpiration
+    // mass flux rho (grad Phi - V_f - xdot) . S1 = -rho v_i . S1
+    r += (d == 1 && wall) ? 2.0 * (flux[n] + rho_[n] * dot(induced_at(k), wall_face_area(i, k)))
+                          : flux[n] - flux[n - stride_[d]];
+  }
+  if (!steady) {
+    const double dt = opt_.dt, mass = rho_[n] * vol_[n];
+    r += bdf2 ? (3.0 * mass - 4.0 * mass_n_[n] + mass_nm1_[n]) / (2.0 * dt) : (mass - mass_n_[n]) / dt;
+  }
+  return r;
+}
+
 // Mass balance of the solved nodes of plane k (unsteady: with the mass change), cut pairs averaged,
-// and the row sums of the J-scaled residual for the norms.
+// and the row sums of the J-scaled residual for the norms. The rows strictly between the wall/cut row
+// and the outer row of a solved plane hold only solved nodes inside their two far-field ends.
 void PotentialSolver::plane_residual(int k, bool steady, RowNorms& rn) {
   const Grid& g = g_;
   const bool bdf2 = !steady && opt_.time_scheme == TimeScheme::BDF2 && have_nm1_;
-  const double dt = opt_.dt;
-  for (int j = 0; j < g.nj; ++j)
+  const int tl = steady ? 0 : bdf2 ? 3 : 2;
+  const bool solved_plane = dims_ == 2 || (k > 0 && k < g.nk - 1);
+  const BalanceSpan span{rho_.data(),
+                         div_frame_.data(),
+                         vol_.data(),
+                         mass_n_.data(),
+                         mass_nm1_.data(),
+                         {scratch_flux_[0].data(), scratch_flux_[1].data(),
+                          dims_ == 3 ? scratch_flux_[2].data() : scratch_flux_[0].data()},
+                         {stride_[0], stride_[1], stride_[2]},
+                         opt_.dt,
+                         res_.data()};
+  for (int j = 0; j < g.nj; ++j) {
+    if (solved_plane && j > 0 && j < g.nj - 1) {
+      const std::size_t n0 = g.idx(0, j, k), ni = static_cast<std::size_t>(g.ni);
+      assert(kind_[n0] == NodeKind::Boundary && kind_[n0 + ni - 1] == NodeKind::Boundary);
+      res_[n0] = res_[n0 + ni - 1] = 0;
+      if (tl == 0) balance_span_dims<0>(span, dims_, n0 + 1, n0 + ni - 1);
+      if (tl == 2) balance_span_dims<2>(span, dims_, n0 + 1, n0 + ni - 1);
+      if (tl == 3) balance_span_dims<3>(span, dims_, n0 + 1, n0 + ni - 1);
+      continue;
+    }
     for (int i = 0; i < g.ni; ++i) {
       const std::size_t n = g.idx(i, j, k);
-      if (kind_[n] == NodeKind::Boundary) {
-        res_[n] = 0;
-        continue;
-      }
-      const bool wall = kind_[n] == NodeKind::Wall;
-      double r = rho_[n] * div_frame_[n];
-      for (int d = 0; d < dims_; ++d) {
-        const NodeArray& flux = scratch_flux_[d];
-        // wall half cell: twice (upper face - wall face); the wall face carries the transpiration
-        // mass flux rho (grad Phi - V_f - xdot) . S1 = -rho v_i . S1
-        r += (d == 1 && wall) ? 2.0 * (flux[n] + rho_[n] * dot(induced_at(k), wall_face_area(i, k)))
-                              : flux[n] - flux[n - stride_[d]];
-      }
-      if (!steady) {
-        const double mass = rho_[n] * vol_[n];
-        r += bdf2 ? (3.0 * mass - 4.0 * mass_n_[n] + mass_nm1_[n]) / (2.0 * dt) : (mass - mass_n_[n]) / dt;
-      }
-      res_[n] = r;
+      res_[n] = kind_[n] == NodeKind::Boundary ? 0.0 : node_balance(i, k, n, steady, bdf2);
     }
+  }
   if (dims_ == 3) average_cut_pair_residuals(k);
   for (int j = 0; j < g.nj; ++j) {
     double s = 0, mx = 0;

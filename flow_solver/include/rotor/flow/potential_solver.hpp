@@ -267,6 +267,7 @@ class PotentialSolver {
   template <int D>
   void row_fluxes(int j, int k);
   void plane_fluxes(int k);
+  double node_balance(int i, int k, std::size_t n, bool steady, bool bdf2) const;
   void plane_residual(int k, bool steady, RowNorms& rn);
   double evaluate_residual(bool steady, IterationRecord& rec);
   void factor_and_solve(double dtau, bool steady);
