@@ -8,6 +8,9 @@
 //    (a wrong type, an unknown enum value, a repeated singular field), the line is blanked and the text is
 //    parsed again, up to kMaxRecoveries times, so later errors and the semantic problems are found too.
 //    Problems that only follow from a blanked line (its field then looks "missing") are left out.
+//    The same for any other one-statement line without braces or brackets (`alpha_deg 2`), for a line
+//    that opens and closes a block (`structure { ... }` given twice), and for a list that is never
+//    closed: its '[' line is blanked and the error is reported there, not at the field after it.
 //  - other hard errors (unbalanced braces, end of file) stop there: they are reported with everything
 //    collected before them.
 #include "rotor/config/case_file.hpp"
@@ -42,6 +45,7 @@ using detail::PathElem;
 using ParseInfoTree = pb::TextFormat::ParseInfoTree;
 
 constexpr int kMaxRecoveries = 200;
+constexpr const char* kUnclosedList = "the list opened here is never closed with ']'";
 
 struct Diagnostic {
   int line = 0;    // 0-based, as protobuf reports
@@ -99,6 +103,12 @@ std::vector<std::string> split_lines(const std::string& text) {
   }
   lines.push_back(cur);
   return lines;
+}
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (std::size_t i = 0; i < lines.size(); ++i) text += lines[i] + (i + 1 < lines.size() ? "\n" : "");
+  return text;
 }
 
 /// The line without its comment, with string contents replaced by spaces (so braces inside strings and
@@ -188,6 +198,66 @@ std::string blank_field_at(std::string& line, int col) {
   }
   for (std::size_t i = from; i < to && i < line.size(); ++i) line[i] = ' ';
   return last[1];
+}
+
+/// The field name of a one-statement line: no braces or brackets, a leading name (`alpha_deg 2 3`), or
+/// empty.
+std::string statement_line(const std::string& line) {
+  const std::string code = code_of(line);
+  if (code.find_first_of("{}<>[]") != std::string::npos) return {};
+  return leading_name(line);
+}
+
+/// The field name of a line that opens and closes its blocks and lists (`structure { elements: 8 }`), or
+/// empty.
+std::string closed_block_line(const std::string& line) {
+  const std::string code = code_of(line);
+  const auto count = [&code](char c) { return std::count(code.begin(), code.end(), c); };
+  if (count('{') == 0 || count('{') != count('}') || count('[') != count(']')) return {};
+  return leading_name(line);
+}
+
+struct TextPos {
+  int line = -1;   // 0-based; -1: none
+  int column = 0;  // 0-based, protobuf's columns (tabs to 8)
+};
+
+/// The '[' of a list still open at the error at (line, col) that no ']' closes before the next '[' or the
+/// end of the text (lists do not nest), or none. A list open across lines but closed after the error is
+/// not reported: the error is then inside the list.
+TextPos unclosed_list(const std::vector<std::string>& lines, int line, int col) {
+  TextPos open;
+  bool past = false;
+  for (int l = 0; l < static_cast<int>(lines.size()); ++l) {
+    const std::string code = code_of(lines[l]);
+    for (std::size_t i = 0; i < code.size(); ++i) {
+      if (!past && (l > line || (l == line && pb_column(lines[l], i) >= col))) {
+        if (open.line < 0) return {};
+        past = true;
+      }
+      if (code[i] == ']') {
+        if (past) return {};
+        open = {};
+      } else if (code[i] == '[') {
+        if (past) return open;
+        open = {l, pb_column(lines[l], i)};
+      }
+    }
+  }
+  return past || open.line >= 0 ? open : TextPos{};
+}
+
+/// The last '}' or '>' before (line, col), or none.
+TextPos last_close_before(const std::vector<std::string>& lines, int line, int col) {
+  TextPos last;
+  for (int l = 0; l <= line && l < static_cast<int>(lines.size()); ++l) {
+    const std::string code = code_of(lines[l]);
+    for (std::size_t i = 0; i < code.size(); ++i) {
+      if (l == line && pb_column(lines[l], i) >= col) break;
+      if (code[i] == '}' || code[i] == '>') last = {l, pb_column(lines[l], i)};
+    }
+  }
+  return last;
 }
 
 struct OpenBlock {
@@ -395,8 +465,16 @@ Problem unknown_field_problem(const std::string& origin, const std::vector<std::
                (k == 0 ? std::string("the top level")
                        : detail::path_string(FieldPath(e.path.begin(), e.path.begin() + k))) +
                ", not of " + detail::path_string(e.path) + ": is a closing '}' missing before it?";
-      break;
+      return p;
     }
+  }
+  // A field of the block closed just before it: most likely that '}' came too early.
+  if (const TextPos close = last_close_before(lines, d.line, p.column - 1); close.line >= 0) {
+    const Enclosing closed = enclosing_from_text(lines, close.line, close.column);
+    if (!closed.path.empty() && closed.type->FindFieldByName(name) != nullptr)
+      p.hint = "\"" + name + "\" is a field of " + detail::path_string(closed.path) +
+               ", which the closing brace at line " + std::to_string(close.line + 1) +
+               " ends: is that block closed too early?";
   }
   return p;
 }
@@ -440,7 +518,9 @@ Problem hard_error_problem(const std::string& origin, const std::vector<std::str
   static const std::regex oneof(
       R"re(Field "([^"]*)" is specified along with field "([^"]*)", another member of oneof "([^"]*)"\.?)re");
   std::smatch m;
-  if (at_end) {
+  if (d.message == kUnclosedList) {
+    p.hint = "add the missing ']' after the list's last value (the fields after it were read as its values)";
+  } else if (at_end) {
     const auto open = open_blocks(lines);
     if (!open.empty()) {
       const OpenBlock& b = open.back();
@@ -554,19 +634,30 @@ ParseOutcome parse_and_validate(std::string_view text_view, const std::string& o
       break;
     }
     if (recoveries >= kMaxRecoveries) break;
+    if (err->message.starts_with("Expected \",\"") || err->message.starts_with("Expected \"]\"")) {
+      if (const TextPos open = unclosed_list(work_lines, l, errors.back().column); open.line >= 0) {
+        errors.back() = {open.line, open.column, kUnclosedList, false};
+        const std::string before = work_lines[open.line];
+        const std::string name = blank_field_at(work_lines[open.line], open.column);
+        if (name.empty() || work_lines[open.line] == before) break;
+        dropped.insert(name);
+        attempt = parse_once(join_lines(work_lines));
+        continue;
+      }
+    }
     std::string name = simple_field_line(work_lines[l]);
+    if (name.empty()) name = statement_line(work_lines[l]);
     if (!name.empty()) {
       work_lines[l].clear();
     } else {
       const std::string before = work_lines[l];
       name = blank_field_at(work_lines[l], errors.back().column);  // a one-line block: that pair only
-      if (name.empty() || work_lines[l] == before) break;
+      if (name.empty()) name = closed_block_line(work_lines[l]);   // the block itself (given twice, say)
+      if (name.empty()) break;
+      if (work_lines[l] == before) work_lines[l].clear();
     }
     dropped.insert(name);
-    std::string work;
-    for (std::size_t i = 0; i < work_lines.size(); ++i)
-      work += work_lines[i] + (i + 1 < work_lines.size() ? "\n" : "");
-    attempt = parse_once(work);
+    attempt = parse_once(join_lines(work_lines));
   }
 
   // Unknown fields and other warnings of the last (most complete) attempt.

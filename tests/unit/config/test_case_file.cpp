@@ -597,6 +597,65 @@ TEST(ParseText, ValueErrorInAOneLineBlockNamesTheFieldAndValidationGoesOn) {
         << rc::format_problems(r.problems);
 }
 
+// A syntax error on a one-statement line and a list without its ']' are reported where they are, and the
+// check goes on past them to the value errors further down.
+TEST(ParseText, StatementSyntaxErrorsAndUnclosedListsDoNotEndTheCheck) {
+  std::string t = kMinimal;
+  t.replace(t.find("blades: 2"), 9, "blades 2 3");
+  t.replace(t.find("chord: 0.2216"), 13, "chord: -1");
+  t.replace(t.find("coupling {"), 10, "output { history_stations: [1.0, 2.0\n}\ncoupling {");
+  t += "structure { elements: 1.5 }\n";
+  const auto r = rc::parse_case_text(t, "<string>");
+  const std::string report = rc::format_problems(r.problems);
+  ASSERT_FALSE(r.ok());
+  const auto line_of = [&t](const std::string& text) {
+    return 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(t.find(text)), '\n'));
+  };
+  const rc::Problem* blades = find_problem(r, "rotor.blades", line_of("blades 2 3"));
+  ASSERT_NE(blades, nullptr) << report;
+  EXPECT_NE(blades->message.find("Expected \":\""), std::string::npos) << blades->message;
+  EXPECT_NE(find_problem(r, "rotor.chord", line_of("chord: -1")), nullptr) << report;
+  // the list is blamed at its '[' (protobuf reports the '}' after it), with the fix
+  bool list = false;
+  for (const auto& q : r.problems)
+    list = list || (q.line == line_of("history_stations") && q.column == 28 &&
+                    q.message.find("never closed with ']'") != std::string::npos &&
+                    q.hint.find("add the missing ']'") != std::string::npos);
+  EXPECT_TRUE(list) << report;
+  EXPECT_EQ(report.find("required field is missing"), std::string::npos) << report;
+  // the block given twice is dropped, so the check still reaches the semantic rules (rotor.chord)
+  EXPECT_NE(report.find("\"structure\" is given more than once"), std::string::npos) << report;
+}
+
+// A list closed before an error inside it is not mistaken for an unclosed one.
+TEST(ParseText, ErrorInsideAClosedMultiLineListStaysWhereItIs) {
+  std::string t = kMinimal;
+  t.replace(t.find("coupling {"), 10, "output { history_stations: [1.0,\n 2.0 3.0] }\ncoupling {");
+  const auto r = rc::parse_case_text(t, "<string>");
+  const std::string report = rc::format_problems(r.problems);
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(report.find("never closed"), std::string::npos) << report;
+  EXPECT_NE(report.find("Expected \",\", found \"3.0\""), std::string::npos) << report;
+}
+
+// Fields after a '}' that closed their block too early are unknown where they land; the hint names the
+// block and the line of that brace.
+TEST(ParseText, FieldsAfterAnEarlyClosingBraceNameThatBrace) {
+  std::string t = kMinimal;
+  t.replace(t.find("  root_radius"), 13, "  }\n  root_radius");
+  const auto r = rc::parse_case_text(t, "<string>");
+  const std::string report = rc::format_problems(r.problems);
+  const rc::Problem* p = nullptr;
+  for (const auto& q : r.problems)
+    if (q.message.find("unknown field \"root_radius\" at the top level") != std::string::npos) p = &q;
+  ASSERT_NE(p, nullptr) << report;
+  const int brace =
+      1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(t.find("  }\n  root")), '\n'));
+  EXPECT_NE(p->hint.find("field of rotor, which the closing brace at line " + std::to_string(brace)),
+            std::string::npos)
+      << p->hint;
+}
+
 // A byte order mark is skipped; a pipe or device is refused at once instead of read (a FIFO would block).
 TEST(LoadFile, ByteOrderMarkIsSkippedAndSpecialFilesAreRefused) {
   const fs::path dir = fs::temp_directory_path() / ("rotor-case-bom-" + std::to_string(::getpid()));
