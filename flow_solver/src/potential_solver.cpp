@@ -207,11 +207,14 @@ void PotentialSolver::compute_metrics() {
     F.a1.resize(N);
     F.a2.resize(N);
     F.area.resize(N);
-    if (d == 2 && dims_ == 2) continue;
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
-      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j) face_metrics_row(d, j, k);
   }
+  // the three directions row by row, so each row's node tangents are read once for all its faces
+  const int dirs = dims_ == 3 ? 3 : 2;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = -1; j < g.nj; ++j)
+      for (int d = 0; d < dirs; ++d)
+        if (!(d == 2 && k == g.nk - 1) && !(d == 1 && j == g.nj - 1)) face_metrics_row(d, j, k);
 }
 
 namespace {
@@ -373,6 +376,27 @@ void PotentialSolver::frame_flux_row(int d, int j, int k) {
 void PotentialSolver::frame_divergence_row(int j, int k) {
   const Grid& g = g_;
   const NodeArray(&wf)[3] = frame_flux_;
+  if (j > 0 && j < g.nj - 1 && (dims_ == 2 || (k > 0 && k < g.nk - 1)) && g.ni > 2) {
+    // an interior row: every node inside its far-field ends is solved and off the wall (as below)
+    const std::size_t n0 = g.idx(1, j, k), n1 = g.idx(g.ni - 1, j, k);
+    const double *wf0 = wf[0].data(), *wf1 = wf[1].data(), *wf2 = wf[2].data();
+    const double *wg0 = f_[0].wg.data(), *wg1 = f_[1].wg.data(), *wg2 = f_[2].wg.data();
+    const std::size_t s1 = stride_[1], s2 = stride_[2];
+    for (std::size_t n = n0; n < n1; ++n) {
+      double df = 0, dg = 0;
+      df += wf0[n] - wf0[n - 1];
+      dg += wg0[n] - wg0[n - 1];
+      df += wf1[n] - wf1[n - s1];
+      dg += wg1[n] - wg1[n - s1];
+      if (dims_ == 3) {
+        df += wf2[n] - wf2[n - s2];
+        dg += wg2[n] - wg2[n - s2];
+      }
+      div_frame_[n] = df;
+      div_grid_[n] = dg;
+    }
+    return;
+  }
   for (int i = 0; i < g.ni; ++i) {
     if (!solved(i, j, k)) continue;
     const std::size_t n = g.idx(i, j, k);
@@ -406,11 +430,13 @@ void PotentialSolver::compute_frame_terms() {
     F.w.resize(N);  // as in compute_metrics: unwritten entries keep the zeros of the first resize
     F.wg.resize(N);
     frame_flux_[d].resize(N);
-    if (d == 2 && dims_ == 2) continue;
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < g.nk - (d == 2 ? 1 : 0); ++k)
-      for (int j = -1; j < g.nj - (d == 1 ? 1 : 0); ++j) frame_flux_row(d, j, k);
   }
+  const int dirs = dims_ == 3 ? 3 : 2;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < g.nk; ++k)
+    for (int j = -1; j < g.nj; ++j)
+      for (int d = 0; d < dirs; ++d)
+        if (!(d == 2 && k == g.nk - 1) && !(d == 1 && j == g.nj - 1)) frame_flux_row(d, j, k);
   div_frame_.resize(N);  // written at the solved nodes only, zero elsewhere from the first resize
   div_grid_.resize(N);
 #pragma omp parallel for schedule(static)
@@ -422,11 +448,14 @@ void PotentialSolver::compute_frame_terms() {
   node_vf_.resize(N);
   node_xdot_.resize(N);
   const FrameMotion frame = frame_;
-#pragma omp parallel for schedule(static)
+  bool at_rest = true;
+#pragma omp parallel for schedule(static) reduction(&& : at_rest)
   for (std::size_t n = 0; n < N; ++n) {
     node_vf_[n] = frame.at(g.x[n]);
     node_xdot_[n] = g.xdot[n];
+    at_rest = at_rest && g.xdot[n].x == 0 && g.xdot[n].y == 0 && g.xdot[n].z == 0;
   }
+  grid_at_rest_ = at_rest;
 }
 
 void PotentialSolver::set_frame(const FrameMotion& f) {
@@ -793,6 +822,7 @@ void PotentialSolver::plane_density(int k, bool steady, bool residual_inputs) {
   prm.gm1 = kGm1;
   prm.arg_floor = kArgFloor;
   prm.residual_inputs = residual_inputs;
+  prm.grid_at_rest = grid_at_rest_;
   const double M2c = opt_.mach_c * opt_.mach_c;
   const auto ni = static_cast<std::size_t>(g.ni);
   for (int j = 0; j < g.nj; ++j) {

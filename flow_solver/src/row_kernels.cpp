@@ -12,9 +12,10 @@ namespace {
 // One pass over the row: the density pass is memory-bound (some thirty doubles per node), so the
 // gradient is not stored and re-read, and the area vectors are read once. TL: time levels of Phi_t
 // (0 steady, 2 backward Euler, 3 BDF2); GRAD: compute the gradient from the differences (else take
-// r.grad); RES: also M^2 and the contravariant velocities (DensityParams::residual_inputs). The
+// r.grad); RES: also M^2 and the contravariant velocities (DensityParams::residual_inputs); MOVING:
+// read the grid velocities (else they are all zero: DensityParams::grid_at_rest, the same results). The
 // arithmetic follows the Vec3 operators it replaced.
-template <int TL, bool GRAD, bool RES>
+template <int TL, bool GRAD, bool RES, bool MOVING>
 [[gnu::always_inline]] inline void density_loop(const DensityRow& r, std::size_t count,
                                                 const DensityParams& p) {
   const double* __restrict d0 = r.d0, * __restrict d1 = r.d1, * __restrict d2 = r.d2;
@@ -42,7 +43,7 @@ template <int TL, bool GRAD, bool RES>
     double pt = 0.0;
     if constexpr (TL == 3) pt = (3.0 * phi[i] - 4.0 * pn[i] + pnm1[i]) / (2.0 * dt);
     if constexpr (TL == 2) pt = (phi[i] - pn[i]) / dt;
-    if constexpr (TL != 0) pt -= xd[i].x * gx + xd[i].y * gy + xd[i].z * gz;
+    if constexpr (TL != 0 && MOVING) pt -= xd[i].x * gx + xd[i].y * gy + xd[i].z * gz;
     const double q2 = qx * qx + qy * qy + qz * qz;
     const double v2 = vf[i].x * vf[i].x + vf[i].y * vf[i].y + vf[i].z * vf[i].z;
     const double b = 1.0 - gm1 * (pt + 0.5 * q2 - 0.5 * v2);
@@ -51,7 +52,8 @@ template <int TL, bool GRAD, bool RES>
     rho[i] = arg * arg * std::sqrt(arg);  // arg^(1/(gamma-1)) = arg^2.5
     if constexpr (RES) {
       // type of the equation in the moving coordinates: the velocity relative to the grid
-      const double rx = qx - xd[i].x, ry = qy - xd[i].y, rz = qz - xd[i].z;
+      const double rx = MOVING ? qx - xd[i].x : qx, ry = MOVING ? qy - xd[i].y : qy,
+                   rz = MOVING ? qz - xd[i].z : qz;
       m2[i] = (rx * rx + ry * ry + rz * rz) / arg;
       uc0[i] = (s0[i].x * rx + s0[i].y * ry + s0[i].z * rz) * iv;
       uc1[i] = (s1[i].x * rx + s1[i].y * ry + s1[i].z * rz) * iv;
@@ -60,24 +62,33 @@ template <int TL, bool GRAD, bool RES>
   }
 }
 
-template <bool GRAD, bool RES>
+template <bool GRAD, bool RES, bool MOVING>
 [[gnu::always_inline]] inline void density_levels(const DensityRow& r, std::size_t count,
                                                   const DensityParams& p) {
   if (p.time_levels == 3)
-    density_loop<3, GRAD, RES>(r, count, p);
+    density_loop<3, GRAD, RES, MOVING>(r, count, p);
   else if (p.time_levels == 2)
-    density_loop<2, GRAD, RES>(r, count, p);
+    density_loop<2, GRAD, RES, MOVING>(r, count, p);
   else
-    density_loop<0, GRAD, RES>(r, count, p);
+    density_loop<0, GRAD, RES, MOVING>(r, count, p);
+}
+
+template <bool GRAD, bool RES>
+[[gnu::always_inline]] inline void density_motion(const DensityRow& r, std::size_t count,
+                                                  const DensityParams& p) {
+  if (p.grid_at_rest)
+    density_levels<GRAD, RES, false>(r, count, p);
+  else
+    density_levels<GRAD, RES, true>(r, count, p);
 }
 
 template <bool GRAD>
 [[gnu::always_inline]] inline void density_dispatch(const DensityRow& r, std::size_t count,
                                                     const DensityParams& p) {
   if (p.residual_inputs)
-    density_levels<GRAD, true>(r, count, p);
+    density_motion<GRAD, true>(r, count, p);
   else
-    density_levels<GRAD, false>(r, count, p);
+    density_motion<GRAD, false>(r, count, p);
 }
 
 // Faces of one direction D over [begin, end); BIAS/LO/HI as flux_span (compile-time, so the loop has

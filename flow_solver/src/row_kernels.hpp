@@ -29,6 +29,8 @@ struct DensityParams {
   /// Also M^2 and the contravariant velocities (the inputs of the switch, the fluxes and the sweeps);
   /// false: the gradient, a^2 and density of the state only (what a finished time step needs).
   bool residual_inputs = true;
+  /// Every grid velocity of the rows is zero (a grid at rest): the loop does not read them.
+  bool grid_at_rest = false;
 };
 
 /// grad = (d0 s0 + d1 s1 + d2 s2) / vol over the row, then what density_from_gradients computes.

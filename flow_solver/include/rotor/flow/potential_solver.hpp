@@ -374,6 +374,7 @@ class PotentialSolver {
   // per node: not solved (boundary, ghost), solved interior, solved j = 0 wall / cut node, tip-slit fold
   enum class NodeKind : std::uint8_t { Boundary, Solved, Wall, Cut, Fold };
   std::vector<NodeKind, StaggeredAllocator<NodeKind>> kind_;
+  bool grid_at_rest_ = false;  // every node_xdot_ is zero (set where node_xdot_ is filled)
   NodeArray sweep_scale_;  // dtau^2 a^2 / (rho vol) of the current factor_and_solve
   // the factors' dtau U multiplier, set by factor_and_solve (SolverOptions::af_convection)
   double convection_scale_ = 0.0;
