@@ -208,13 +208,21 @@ void PotentialSolver::compute_metrics() {
     F.a2.resize(N);
     F.area.resize(N);
   }
-  // the three directions row by row, so each row's node tangents are read once for all its faces
+  each_face_row([this](int d, int j, int k) { face_metrics_row(d, j, k); });
+}
+
+// row(d, j, k) for the rows of faces of every direction (the faces between the nodes of row (j, k) and
+// their neighbours along d), the three directions row by row, so a row's node data are read once for
+// all its faces.
+template <class Row>
+void PotentialSolver::each_face_row(Row row) const {
+  const Grid& g = g_;
   const int dirs = dims_ == 3 ? 3 : 2;
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.nk; ++k)
     for (int j = -1; j < g.nj; ++j)
       for (int d = 0; d < dirs; ++d)
-        if (!(d == 2 && k == g.nk - 1) && !(d == 1 && j == g.nj - 1)) face_metrics_row(d, j, k);
+        if (!(d == 2 && k == g.nk - 1) && !(d == 1 && j == g.nj - 1)) row(d, j, k);
 }
 
 namespace {
@@ -431,12 +439,7 @@ void PotentialSolver::compute_frame_terms() {
     F.wg.resize(N);
     frame_flux_[d].resize(N);
   }
-  const int dirs = dims_ == 3 ? 3 : 2;
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < g.nk; ++k)
-    for (int j = -1; j < g.nj; ++j)
-      for (int d = 0; d < dirs; ++d)
-        if (!(d == 2 && k == g.nk - 1) && !(d == 1 && j == g.nj - 1)) frame_flux_row(d, j, k);
+  each_face_row([this](int d, int j, int k) { frame_flux_row(d, j, k); });
   div_frame_.resize(N);  // written at the solved nodes only, zero elsewhere from the first resize
   div_grid_.resize(N);
 #pragma omp parallel for schedule(static)

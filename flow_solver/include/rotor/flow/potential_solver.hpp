@@ -251,6 +251,8 @@ class PotentialSolver {
   Vec3 wall_face_area(int i, int k) const;
   void node_metrics_row(int j, int k);
   void face_metrics_row(int d, int j, int k);
+  template <class Row>
+  void each_face_row(Row row) const;
   void update_ghost_phi();
   void update_circulation(bool steady);
   void enforce_cut_jumps();
