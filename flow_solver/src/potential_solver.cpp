@@ -1374,17 +1374,41 @@ void PotentialSolver::assemble_nodes(int d, std::size_t n0, std::size_t n1, doub
   const double *rt = rt_[d].data(), *uc = uc_[d].data(), *sc = sweep_scale_.data();
   const NodeKind* kind = kind_.data();
   const double cu = convection_scale_ * dtau;
-  for (std::size_t n = n0; n < n1; ++n) {
+  for (std::size_t n = n0; n < n1;) {
     const NodeKind kn = kind[n];
+    if (kn == NodeKind::Solved) {  // a run of plain rows (most of the grid): one branch-free loop
+      std::size_t end = n + 1;
+      while (end < n1 && kind[end] == NodeKind::Solved) ++end;
+      solved_factor_rows(n, end, s, add, rt, uc, sc, cu);
+      n = end;
+      continue;
+    }
     if (kn == NodeKind::Boundary || kn == NodeKind::Fold) {
       fa_[n] = 0.0;
       fb_[n] = 1.0;
       fc_[n] = 0.0;
-      continue;
+    } else {
+      factor_coefficients(sc[n] * rt[n - s] * add[n - s], sc[n] * rt[n] * add[n],
+                          d == 1 && kn == NodeKind::Wall, cu * uc[n], fa_[n], fb_[n], fc_[n]);
+      if (d == 1 && kn == NodeKind::Cut) fa_[n] = 0.0;  // the ghost side of a cut is lagged
     }
-    factor_coefficients(sc[n] * rt[n - s] * add[n - s], sc[n] * rt[n] * add[n],
-                        d == 1 && kn == NodeKind::Wall, cu * uc[n], fa_[n], fb_[n], fc_[n]);
-    if (d == 1 && kn == NodeKind::Cut) fa_[n] = 0.0;  // the ghost side of a cut is lagged
+    ++n;
+  }
+}
+
+// factor_coefficients of the solved nodes [n0, n1) (no wall, cut or identity rows), with the upwind
+// split of U as max(U, 0) and min(U, 0): the same values (x + 0 and x - 0 are x), without a branch.
+void PotentialSolver::solved_factor_rows(std::size_t n0, std::size_t n1, std::size_t s, const double* add,
+                                         const double* rt, const double* uc, const double* sc, double cu) {
+  double* __restrict a = fa_.data();
+  double* __restrict b = fb_.data();
+  double* __restrict c = fc_.data();
+  for (std::size_t n = n0; n < n1; ++n) {
+    const double cm = sc[n] * rt[n - s] * add[n - s], cp = sc[n] * rt[n] * add[n], U = cu * uc[n];
+    const double up = U > 0 ? U : 0.0, um = U > 0 ? 0.0 : U;
+    a[n] = -cm - up;
+    b[n] = 1.0 + cm + cp + up - um;
+    c[n] = -cp + um;
   }
 }
 

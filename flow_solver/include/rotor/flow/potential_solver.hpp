@@ -289,6 +289,8 @@ class PotentialSolver {
   void assemble_factor(int d, double dtau, const SweepBoundary& bnd);
   void assemble_plane(int d, int k, double dtau);
   void assemble_nodes(int d, std::size_t n0, std::size_t n1, double dtau);
+  void solved_factor_rows(std::size_t n0, std::size_t n1, std::size_t s, const double* add, const double* rt,
+                          const double* uc, const double* sc, double cu);
   void solve_zeta_lines(double dtau, const SweepBoundary& bnd, std::size_t planes);
   void far_field_factor_rows(int d, std::size_t p0, std::size_t p1, const SweepBoundary& bnd);
   void solve_plane(int d, int k);
