@@ -463,18 +463,19 @@ static void check_table25_prescribed_wake(
   for (const auto& s : rms) EXPECT_LT(s.cp_rms, 0.15) << "RMS Cp at r/R " << s.r_over_R;
 }
 
-// Landgrebe's geometry (4 wake updates, settled): C_T 0.00509 (ratio 1.076); C_L / printed 0.748, 0.931,
-// 1.112, 1.380, 1.172; RMS Cp 0.042, 0.031, 0.067, 0.123, 0.131 (at the printed x/c 0.045, 0.040, 0.176,
-// 0.151, 0.153). Shocks (Cp* crossing) at x/c 0.281, 0.395, 0.437 at 0.80 / 0.89 / 0.96R: inside the
-// measured range at 0.80R, 0.045-0.047 c aft of it outboard, where the tip vortex's upwash over-loads the
-// sections as in Table 17.
+// Landgrebe's geometry (4 wake updates, settled; 0.5 deg steps, 2203 of them): C_T 0.00509 (ratio 1.076);
+// C_L / printed 0.748, 0.931, 1.113, 1.381, 1.172 (at 0.25 deg 1.112, 1.380); RMS Cp 0.042, 0.031, 0.067,
+// 0.123, 0.131 (at the printed x/c 0.045, 0.040, 0.176, 0.151, 0.153). Shocks (Cp* crossing) at x/c 0.281,
+// 0.395, 0.437 at 0.80 / 0.89 / 0.96R: inside the measured range at 0.80R, 0.045-0.047 c aft of it outboard,
+// where the tip vortex's upwash over-loads the sections as in Table 17.
 TEST(CaradonnaTungHover, Transonic2500RpmPrescribedWakeMatchesThrustAndPressures) {
   check_table25_prescribed_wake();
 }
 
 // The Table 25 gates (C_T within 15 % of 0.00473, RMS Cp below 0.15 per station) with the measured
 // wake geometry of the 1250 rpm test (TM-81232: the trajectory hardly depends on the tip Mach number).
-// Measured (7 updates, settled): C_T 0.00492 (ratio 1.040); C_L / printed 0.824, 1.041, 1.237, 1.157, 0.943;
+// Measured (7 updates, settled; 0.5 deg steps, 2678 of them, against 5467 at 0.25 deg with the same figures):
+// C_T 0.00492 (ratio 1.040); C_L / printed 0.824, 1.041, 1.237, 1.157, 0.943;
 // RMS Cp 0.040, 0.048, 0.078, 0.059, 0.070 (at the printed x/c 0.043, 0.061, 0.174, 0.075, 0.091). Shocks
 // (Cp* crossing) at x/c 0.272, 0.377, 0.412 at 0.80 / 0.89 / 0.96R: inside the measured range at 0.80R,
 // 0.027 c and 0.022 c aft of it outboard (pre-shock isentropic Mach 1.45 and 1.49: flow-methods 2.1 expects
