@@ -244,7 +244,7 @@ TextPos unclosed_list(const std::vector<std::string>& lines, int line, int col) 
       }
     }
   }
-  return past || open.line >= 0 ? open : TextPos{};
+  return open;  // open to the end of the text (or none)
 }
 
 /// The last '}' or '>' before (line, col), or none.
